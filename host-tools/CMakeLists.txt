@@ -1,0 +1,1 @@
+# Host tools (CLI, viewer, recorder, flasher, simulator, evaluation).

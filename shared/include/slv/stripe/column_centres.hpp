@@ -1,0 +1,47 @@
+#pragma once
+// The gray-gravity centre of the stripe in every column of a stripe region (paper Sec. III-B).
+#include <array>
+#include <cstdint>
+
+#include "slv/image/image_view.hpp"
+#include "slv/stripe/row_peaks.hpp"
+#include "slv/stripe/run_components.hpp"
+
+namespace slv::stripe {
+
+enum class ColumnState : std::uint8_t {
+    Empty = 0,    // no kept stripe pixel in the column
+    Valid = 1,    // centre computed
+    Clipped = 2,  // the cross-section touches the region's top or bottom row: the stripe leaves the region
+    Thick = 3,    // the cross-section is thicker than a stripe can be (a blob, a reflection)
+};
+
+struct CentreSettings {
+    std::uint8_t threshold = 0;    // stripe pixels are > threshold
+    std::uint8_t background = 0;   // subtracted from every gray value before weighting
+    std::uint8_t max_thickness = 32;
+    std::uint8_t fringe = 2;       // rows beyond the thresholded cross-section that add to the centre
+};
+
+struct ColumnCentres {
+    std::array<ColumnState, image::kMaxWidth> state{};
+    std::array<std::int32_t, image::kMaxWidth> v_q8{};  // Q23.8 row of the centre where Valid
+    std::array<std::uint8_t, image::kMaxWidth> peak{};  // brightest gray value of the cross-section
+};
+
+// Scratch memory for column_centres, kept by the caller so nothing large lives on the stack.
+struct ColumnScratch {
+    std::array<std::uint32_t, image::kMaxWidth> best_area{};
+    std::array<std::uint16_t, image::kMaxWidth> best_row{};
+    std::array<std::uint8_t, image::kMaxWidth> best_value{};
+};
+
+// In each column, the cross-section is the vertical run of pixels > threshold around the
+// brightest pixel of the largest kept component in that column. Its centre is
+//   v_c = sum(v * w) / sum(w),  w = max(gray - background, 0),
+// over the run widened by `fringe` rows on each side (within the region). Subtracting the
+// background keeps the weights of the faint flanks, which a plain threshold cut would bias.
+void column_centres(const image::ImageView& image, RowRange region, const RunComponents& components,
+                    const CentreSettings& settings, ColumnScratch& scratch, ColumnCentres& centres);
+
+}  // namespace slv::stripe

@@ -1,0 +1,26 @@
+#pragma once
+// Otsu's threshold from an integer histogram, in exact integer arithmetic (same choice as
+// cv::threshold(..., THRESH_OTSU): the first threshold of largest between-class variance).
+#include <array>
+#include <cstdint>
+
+#include "slv/image/image_view.hpp"
+#include "slv/stripe/row_peaks.hpp"
+
+namespace slv::stripe {
+
+using Histogram = std::array<std::uint32_t, 256>;
+
+// Histogram of rows [rows.top, rows.bottom] of the image. Counts <= 1280 x 1024 < 2^21.
+void histogram_of_rows(const image::ImageView& image, RowRange rows, Histogram& histogram);
+
+struct OtsuResult {
+    std::uint8_t threshold = 0;        // foreground is gray > threshold
+    std::uint8_t background_mean = 0;  // rounded mean of the pixels <= threshold
+    std::uint8_t foreground_mean = 0;  // rounded mean of the pixels > threshold
+    bool separable = false;            // false if every pixel has the same gray value
+};
+
+[[nodiscard]] OtsuResult otsu_threshold(const Histogram& histogram);
+
+}  // namespace slv::stripe

@@ -1,0 +1,48 @@
+#pragma once
+// Splits a stripe's centre profile into continuous pieces, tells which pieces lie on the pipe, and
+// finds the pipe segment whose two ends are eq. 5's boundary feature points.
+#include <array>
+#include <cstdint>
+
+#include "slv/stripe/column_centres.hpp"
+#include "slv/stripe/result.hpp"
+#include "slv/stripe/settings.hpp"
+
+namespace slv::stripe {
+
+struct StripePiece {
+    std::uint16_t first = 0;  // columns, inclusive
+    std::uint16_t last = 0;
+    std::uint16_t columns = 0;     // valid columns in the piece
+    std::int32_t sum_v_q8 = 0;     // <= 1280 x 1024 x 256 < 2^29
+    bool on_pipe = false;
+};
+
+struct PieceSettings {
+    std::uint8_t piece_jump = 3;       // px
+    std::uint8_t max_column_gap = 8;   // columns
+    std::uint8_t min_pipe_offset = 6;  // px
+    std::uint16_t min_pipe_columns = 16;
+    PipeSide pipe_side = PipeSide::Above;
+    std::int32_t seabed_row_q8 = 0;    // where the stripe lies off the pipe (Q23.8)
+    bool pipe_expected = false;        // eq. 4 found a pipe region for this stripe
+};
+
+inline constexpr std::uint8_t kMaxPieces = 64;
+
+struct PipeSearch {
+    StripeStatus status = StripeStatus::NotFound;
+    PipeSegment segment{};
+    std::uint8_t piece_count = 0;
+    std::array<StripePiece, kMaxPieces> pieces{};
+};
+
+// Pieces break where neighbouring valid columns differ by more than piece_jump or are separated by
+// more than max_column_gap columns without a centre. A piece is on the pipe if its mean row lies
+// at least min_pipe_offset towards the pipe side of the seabed row. The pipe segment spans the
+// widest run of consecutive pipe pieces with no seabed piece between them. Writes each valid
+// column's class into `classes`.
+void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const PieceSettings& settings,
+                       PipeSearch& search, std::array<ColumnClass, image::kMaxWidth>& classes);
+
+}  // namespace slv::stripe

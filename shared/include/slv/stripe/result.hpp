@@ -1,0 +1,90 @@
+#pragma once
+// What the stripe extraction reports for one frame.
+#include <array>
+#include <cstdint>
+
+#include "slv/features/feature_check.hpp"
+#include "slv/image/image_view.hpp"
+#include "slv/stripe/row_peaks.hpp"
+
+namespace slv::stripe {
+
+enum class ColumnClass : std::uint8_t {
+    None = 0,    // no stripe centre in this column
+    Seabed = 1,  // on the stripe, not on the pipe (seabed or any other surface)
+    Pipe = 2,    // on the stripe's pipe segment
+};
+
+enum class StripeStatus : std::uint8_t {
+    NotFound,          // no peak of T for this laser, or no contrast in its region
+    TooFragmented,     // more stripe pieces than the piece table holds: not trusted
+    NoPipe,            // stripe found, no pipe segment on it
+    PipeAtImageEdge,   // pipe segment runs into the image border: its end is not seen
+    PipeBeyondRegion,  // pipe segment runs out of the eq. 4 region: h_t is too small
+    PipeFound,         // both ends of the pipe segment seen
+};
+
+enum class FrameStatus : std::uint8_t {
+    NotConfigured,     // configure() has not accepted settings
+    FrameMismatch,     // the frame is not the configured size, or has no pixels
+    NoStripe,          // neither laser's stripe found
+    OneStripe,         // only one stripe found
+    PipeNotInView,     // both stripes found, no pipe on either
+    PipeOnOneStripe,   // pipe found on one stripe only
+    PipeAtImageEdge,   // a pipe segment runs into the image border
+    PipeBeyondRegion,  // a pipe segment leaves its eq. 4 region
+    StripeUnreliable,  // a stripe was too fragmented to trust
+    FeaturesFound,     // four boundary points and their centroid are valid
+};
+
+[[nodiscard]] const char* describe(StripeStatus status);
+[[nodiscard]] const char* describe(FrameStatus status);
+
+struct PipeSegment {
+    std::uint16_t first_column = 0;  // left end (eq. 5: p_l)
+    std::uint16_t last_column = 0;   // right end (eq. 5: p_r)
+};
+
+// The centre profile of one laser's whole stripe: every column, on the pipe and on the seabed.
+struct StripeProfile {
+    StripeStatus status = StripeStatus::NotFound;
+    bool has_pipe_peak = false;          // eq. 4 found a pipe region for this stripe
+    std::uint16_t pipe_peak_row = 0;     // v_l1 / v_l2 of eq. 4 (valid if has_pipe_peak)
+    std::uint16_t seabed_peak_row = 0;   // row of the stripe's seabed segment
+    std::uint16_t region_top = 0;        // rows searched for this stripe (inclusive)
+    std::uint16_t region_bottom = 0;
+    std::uint8_t threshold = 0;          // Otsu's threshold: stripe pixels are > threshold
+    std::uint8_t background = 0;         // mean gray value of the pixels <= threshold
+    std::uint16_t blobs_kept = 0;
+    std::uint16_t blobs_removed = 0;     // removed by the area filter
+    std::uint16_t valid_columns = 0;
+    PipeSegment pipe{};                  // valid if status is PipeFound, PipeAtImageEdge or PipeBeyondRegion
+
+    // Per column u. centre_v_q8: row of the gray-gravity centre, Q23.8 (1/256 px; integer v is a
+    // pixel centre); valid where column_class != None. peak: brightest gray value of the centre's
+    // cross-section (intensity for the point cloud).
+    std::array<std::int32_t, image::kMaxWidth> centre_v_q8{};
+    std::array<ColumnClass, image::kMaxWidth> column_class{};
+    std::array<std::uint8_t, image::kMaxWidth> peak{};
+
+    [[nodiscard]] bool pipe_segment_known() const {
+        return status == StripeStatus::PipeFound || status == StripeStatus::PipeAtImageEdge ||
+               status == StripeStatus::PipeBeyondRegion;
+    }
+};
+
+struct FrameResult {
+    FrameStatus status = FrameStatus::NotConfigured;
+    std::uint16_t max_sum_row = 0;  // v_l of eq. 2
+    std::uint16_t roi_top = 0;      // eq. 2 ROI rows (inclusive)
+    std::uint16_t roi_bottom = 0;
+    std::uint8_t peak_count = 0;    // minima of T in the ROI, top to bottom
+    std::array<std::uint16_t, kMaxRowPeaks> peak_rows{};
+    std::array<StripeProfile, 2> stripes{};  // [0] laser 1, [1] laser 2
+
+    // Eq. 5's four image points (p1l, p1r, p2l, p2r) and eq. 8's centroid; valid if FeaturesFound.
+    features::BoundaryPoints boundary{};
+    features::ImagePointQ8 centroid{};
+};
+
+}  // namespace slv::stripe

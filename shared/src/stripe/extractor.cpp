@@ -1,0 +1,140 @@
+#include "slv/stripe/extractor.hpp"
+
+#include "slv/stripe/row_sums.hpp"
+
+namespace slv::stripe {
+
+SettingsCheck StripeExtractor::configure(const ExtractionSettings& settings) {
+    const SettingsCheck check = validate(settings);
+    if (check.ok) {
+        settings_ = settings;
+        configured_ = true;
+    }
+    return check;
+}
+
+const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
+    result_ = FrameResult{};
+    if (!configured_) {
+        result_.status = FrameStatus::NotConfigured;
+        return result_;
+    }
+    if (!frame.is_valid() || frame.width != settings_.image_width || frame.height != settings_.image_height) {
+        result_.status = FrameStatus::FrameMismatch;
+        return result_;
+    }
+    sum_rows(frame, row_sums_.data());
+    const StripeRoi roi = find_stripe_roi(row_sums_.data(), frame.height, settings_.roi_half_width);
+    result_.max_sum_row = roi.max_sum_row;
+    result_.roi_top = roi.rows.top;
+    result_.roi_bottom = roi.rows.bottom;
+    stripe::second_difference(row_sums_.data(), frame.height, roi.rows, settings_.diff_half_width, second_difference_.data());
+    // -T = 2n (s(i) - mean of its 2n neighbours) >= 2n * min_peak_excess; < 2^6 * 2^19 = 2^25.
+    const auto min_depth = static_cast<std::int32_t>(2U * settings_.diff_half_width * settings_.min_peak_excess);
+    std::array<RowPeak, kMaxRowPeaks> peaks{};
+    result_.peak_count = find_row_peaks(second_difference_.data(), roi.rows, min_depth, settings_.min_peak_separation,
+                                        peaks.data(), kMaxRowPeaks);
+    for (std::uint8_t i = 0; i < result_.peak_count; ++i) {
+        result_.peak_rows[i] = peaks[i].row;
+    }
+    const std::array<StripeRegion, 2> regions = find_stripe_regions(peaks.data(), result_.peak_count, settings_);
+    for (std::uint8_t laser = 0; laser < 2; ++laser) {
+        extract_stripe(frame, regions[laser], settings_.layout.lasers[laser].pipe_side, result_.stripes[laser]);
+    }
+    summarise();
+    return result_;
+}
+
+void StripeExtractor::extract_stripe(const image::ImageView& frame, const StripeRegion& region, PipeSide pipe_side,
+                                     StripeProfile& profile) {
+    profile.status = StripeStatus::NotFound;
+    if (!region.found) {
+        return;
+    }
+    profile.has_pipe_peak = region.has_pipe_peak;
+    profile.pipe_peak_row = region.pipe_peak_row;
+    profile.seabed_peak_row = region.seabed_peak_row;
+    profile.region_top = region.rows.top;
+    profile.region_bottom = region.rows.bottom;
+
+    histogram_of_rows(frame, region.rows, histogram_);
+    const OtsuResult otsu = otsu_threshold(histogram_);
+    profile.threshold = otsu.threshold;
+    profile.background = otsu.background_mean;
+    if (!otsu.separable || otsu.foreground_mean - otsu.background_mean < settings_.min_contrast) {
+        return;  // no stripe in this region, only noise
+    }
+    // Hysteresis low threshold: (threshold - background) <= 255, times <= 256: < 2^16.
+    const auto low = static_cast<std::uint8_t>(
+        otsu.background_mean +
+        ((otsu.threshold - otsu.background_mean) * settings_.low_threshold_q8 + 128) / 256);
+    if (!components_.label(frame, region.rows, RunThresholds{low, otsu.threshold})) {
+        profile.status = StripeStatus::TooFragmented;
+        return;
+    }
+    components_.filter_by_area(settings_.min_blob_area);
+    profile.blobs_kept = components_.components_kept();
+    profile.blobs_removed = static_cast<std::uint16_t>(components_.components() - components_.components_kept());
+
+    const CentreSettings centre_settings{low, otsu.background_mean, settings_.max_stripe_thickness,
+                                         settings_.centre_fringe};
+    column_centres(frame, region.rows, components_, centre_settings, scratch_, centres_);
+
+    const PieceSettings piece_settings{settings_.piece_jump,
+                                       settings_.max_column_gap,
+                                       settings_.min_pipe_offset,
+                                       settings_.min_pipe_columns,
+                                       pipe_side,
+                                       std::int32_t{region.seabed_peak_row} << 8,
+                                       region.has_pipe_peak};
+    find_pipe_segment(centres_, frame.width, piece_settings, pipe_search_, profile.column_class);
+    profile.pipe = pipe_search_.segment;
+    std::uint16_t valid = 0;
+    for (std::uint16_t u = 0; u < frame.width; ++u) {
+        const bool is_valid = profile.column_class[u] != ColumnClass::None;
+        profile.centre_v_q8[u] = is_valid ? centres_.v_q8[u] : 0;
+        profile.peak[u] = is_valid ? centres_.peak[u] : 0;
+        valid = static_cast<std::uint16_t>(valid + (is_valid ? 1 : 0));
+    }
+    profile.valid_columns = valid;
+    profile.status = valid == 0 ? StripeStatus::NotFound : pipe_search_.status;
+}
+
+void StripeExtractor::summarise() {
+    const StripeProfile& s1 = result_.stripes[0];
+    const StripeProfile& s2 = result_.stripes[1];
+    const auto found = [](const StripeProfile& s) {
+        return s.status != StripeStatus::NotFound;
+    };
+    const auto either = [&](StripeStatus status) { return s1.status == status || s2.status == status; };
+    if (!found(s1) && !found(s2)) {
+        result_.status = FrameStatus::NoStripe;
+    } else if (!found(s1) || !found(s2)) {
+        result_.status = FrameStatus::OneStripe;
+    } else if (either(StripeStatus::TooFragmented)) {
+        result_.status = FrameStatus::StripeUnreliable;
+    } else if (s1.status == StripeStatus::PipeFound && s2.status == StripeStatus::PipeFound) {
+        result_.status = FrameStatus::FeaturesFound;
+    } else if (either(StripeStatus::PipeAtImageEdge)) {
+        result_.status = FrameStatus::PipeAtImageEdge;
+    } else if (either(StripeStatus::PipeBeyondRegion)) {
+        result_.status = FrameStatus::PipeBeyondRegion;
+    } else if (either(StripeStatus::PipeFound)) {
+        result_.status = FrameStatus::PipeOnOneStripe;
+    } else {
+        result_.status = FrameStatus::PipeNotInView;
+    }
+    if (result_.status != FrameStatus::FeaturesFound) {
+        return;
+    }
+    const auto point = [](const StripeProfile& s, std::uint16_t u) {
+        return features::ImagePointQ8{std::int32_t{u} << 8, s.centre_v_q8[u]};
+    };
+    result_.boundary.p1l = point(s1, s1.pipe.first_column);
+    result_.boundary.p1r = point(s1, s1.pipe.last_column);
+    result_.boundary.p2l = point(s2, s2.pipe.first_column);
+    result_.boundary.p2r = point(s2, s2.pipe.last_column);
+    result_.centroid = features::image_centroid(result_.boundary);
+}
+
+}  // namespace slv::stripe

@@ -1,0 +1,33 @@
+#include "slv/stripe/result.hpp"
+
+namespace slv::stripe {
+
+const char* describe(StripeStatus status) {
+    switch (status) {
+        case StripeStatus::NotFound: return "stripe not found";
+        case StripeStatus::TooFragmented: return "stripe too fragmented to trust (noise or clutter)";
+        case StripeStatus::NoPipe: return "stripe found, no pipe on it";
+        case StripeStatus::PipeAtImageEdge: return "pipe segment runs into the image border";
+        case StripeStatus::PipeBeyondRegion: return "pipe segment leaves its stripe region (h_t too small)";
+        case StripeStatus::PipeFound: return "pipe segment found";
+    }
+    return "unknown stripe status";
+}
+
+const char* describe(FrameStatus status) {
+    switch (status) {
+        case FrameStatus::NotConfigured: return "extractor not configured";
+        case FrameStatus::FrameMismatch: return "frame size differs from the configured image size";
+        case FrameStatus::NoStripe: return "no laser stripe in view";
+        case FrameStatus::OneStripe: return "only one laser stripe in view";
+        case FrameStatus::PipeNotInView: return "pipe not in view";
+        case FrameStatus::PipeOnOneStripe: return "pipe seen on one stripe only";
+        case FrameStatus::PipeAtImageEdge: return "pipe at the image edge";
+        case FrameStatus::PipeBeyondRegion: return "pipe segment leaves its stripe region";
+        case FrameStatus::StripeUnreliable: return "a stripe is too fragmented to trust";
+        case FrameStatus::FeaturesFound: return "pipe features found";
+    }
+    return "unknown frame status";
+}
+
+}  // namespace slv::stripe
