@@ -10,13 +10,13 @@ bool split_into_pieces(const ColumnCentres& centres, std::uint16_t width, const 
                        PipeSearch& search) {
     search.piece_count = 0;
     const std::int32_t jump_q8 = std::int32_t{settings.piece_jump} << 8;
-    int last_valid = -1;
+    int last_valid = -1;  // column of the previous valid centre
     for (std::uint16_t u = 0; u < width; ++u) {
         if (centres.state[u] != ColumnState::Valid) {
             continue;
         }
         const bool continues = last_valid >= 0 && u - last_valid - 1 <= settings.max_column_gap &&
-                               abs_difference(centres.v_q8[u], centres.v_q8[last_valid]) <= jump_q8;
+                               abs_difference(centres.v_q8[u], centres.v_q8[static_cast<std::size_t>(last_valid)]) <= jump_q8;
         if (!continues) {
             if (search.piece_count == kMaxPieces) {
                 return false;
@@ -38,8 +38,8 @@ bool runs_out_of_region(const ColumnCentres& centres, std::uint16_t width, const
     for (int k = 1; k <= gap + 1; ++k) {
         const int left = segment.first_column - k;
         const int right = segment.last_column + k;
-        if ((left >= 0 && centres.state[left] == ColumnState::Clipped) ||
-            (right < width && centres.state[right] == ColumnState::Clipped)) {
+        if ((left >= 0 && centres.state[static_cast<std::size_t>(left)] == ColumnState::Clipped) ||
+            (right < width && centres.state[static_cast<std::size_t>(right)] == ColumnState::Clipped)) {
             return true;
         }
     }

@@ -60,15 +60,15 @@ std::array<StripeRegion, 2> find_stripe_regions(const RowPeak* peaks, std::uint8
             a = g;
         }
     }
-    int b = -1;
+    std::uint8_t b = kMaxRowPeaks;  // none
     for (std::uint8_t g = 0; g < group_count; ++g) {
-        if (g != a && (b < 0 || groups[g].depth > groups[b].depth)) {
+        if (g != a && (b == kMaxRowPeaks || groups[g].depth > groups[b].depth)) {
             b = g;
         }
     }
     const auto& lasers = settings.layout.lasers;
     const std::uint8_t upper_laser = lasers[0].nominal_row <= lasers[1].nominal_row ? 0 : 1;
-    if (b < 0) {
+    if (b == kMaxRowPeaks) {
         // One stripe: the laser whose nominal row is nearest to its seabed segment.
         const PeakGroup& g = groups[a];
         const int middle = (int{peaks[g.first].row} + int{peaks[g.last].row}) / 2;

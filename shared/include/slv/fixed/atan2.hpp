@@ -26,11 +26,12 @@ inline constexpr std::int32_t kQuarterPiQ16 = 51472;
 // Odd symmetry is exact: atan2_q16(-y, x) == -atan2_q16(y, x) for y != 0 and y != INT32_MIN
 // (y == 0, x < 0 gives +kPiQ16 for both).
 //
-// Accuracy: WORST-CASE |error| = 8.8e-6 rad (0.58 LSB of Q16.16) against std::atan2 in
-// double, measured by tests/unit/test_fixed_atan2.cpp (dense sweep of angles x magnitudes
-// 1 .. 2^31, axes, octant boundaries, INT32_MIN). Budget: 0.5 LSB final rounding
-// (7.63e-6) + 1.24e-6 linear-interpolation error of the 257-entry table + < 2e-9 from the
-// Q30 ratio and table rounding.
+// Accuracy against std::atan2 in double: WORST-CASE |error| = 8.87e-6 rad (0.58 LSB of
+// Q16.16). Measured 8.868e-6 rad over ~2.3e8 inputs (every pair in [-1500, 1500]^2, random
+// pairs at every magnitude 1 .. 2^31, 2e7 angles at radius 2.1e9); the analytic bound is the
+// same: 0.5 LSB final rounding (7.63e-6) + 1.24e-6 linear interpolation in the 257-entry table
+// + < 2e-9 from the Q30 ratio and table rounding. tests/unit/test_fixed_atan2.cpp re-checks
+// a 2e5-point subset against 9e-6.
 [[nodiscard]] std::int32_t atan2_q16(std::int32_t y, std::int32_t x);
 
 // Radians Q16.16 -> degrees Q16.16, rounded to nearest (ties away from zero).

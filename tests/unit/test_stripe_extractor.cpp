@@ -1,0 +1,168 @@
+// The whole extraction on painted frames: every case of the pipe in view or not gets its status,
+// and never a wrong point.
+#include <catch2/catch.hpp>
+
+#include "frame_painter.hpp"
+#include "slv/stripe/extractor.hpp"
+
+using namespace slv::stripe;
+using slv::test::FramePainter;
+
+namespace {
+
+constexpr std::uint16_t kWidth = 320;
+constexpr std::uint16_t kHeight = 256;
+constexpr std::int32_t kSeabed1 = 180;  // laser 1's stripe row on the seabed
+constexpr std::int32_t kSeabed2 = 60;   // laser 2's
+constexpr std::int32_t kRaise = 20;     // rows a pipe lifts the stripe
+
+ExtractionSettings small_frame_settings() {
+    ExtractionSettings s;
+    s.image_width = kWidth;
+    s.image_height = kHeight;
+    s.region_half_width = 30;
+    s.max_pipe_offset = 60;
+    s.layout.lasers[0] = LaserStripeLayout{PipeSide::Above, kSeabed1};
+    s.layout.lasers[1] = LaserStripeLayout{PipeSide::Above, kSeabed2};
+    return s;
+}
+
+struct PipeSpan {
+    int first = -1;  // columns of the pipe on this stripe; first < 0: no pipe
+    int last = -1;
+};
+
+// A stripe on the seabed with an optional pipe segment, a 4-column shadow beside the pipe.
+void paint_stripe(FramePainter& f, std::int32_t seabed_row, PipeSpan pipe) {
+    for (int u = 0; u < kWidth; ++u) {
+        const bool on_pipe = pipe.first >= 0 && u >= pipe.first && u <= pipe.last;
+        const bool shadow = pipe.first >= 0 && ((u >= pipe.first - 4 && u < pipe.first) || (u > pipe.last && u <= pipe.last + 4));
+        if (shadow) {
+            continue;
+        }
+        const std::int32_t row_q8 = (on_pipe ? seabed_row - kRaise : seabed_row) * 256 + 64;  // + 1/4 px
+        f.tent(static_cast<std::uint16_t>(u), row_q8, 3, 180);
+    }
+}
+
+const FrameResult& extract(const FramePainter& f) {
+    static StripeExtractor extractor;
+    REQUIRE(extractor.configure(small_frame_settings()).ok);
+    return extractor.extract(f.view());
+}
+
+}  // namespace
+
+TEST_CASE("a pipe across both stripes gives the four boundary points and their centroid", "[stripe][extractor]") {
+    FramePainter f(kWidth, kHeight, 8);
+    paint_stripe(f, kSeabed1, {100, 200});
+    paint_stripe(f, kSeabed2, {100, 200});
+    const FrameResult& r = extract(f);
+    REQUIRE(r.status == FrameStatus::FeaturesFound);
+    for (const StripeProfile& s : r.stripes) {
+        REQUIRE(s.status == StripeStatus::PipeFound);
+        REQUIRE(s.has_pipe_peak);
+        REQUIRE(s.pipe.first_column == 100);
+        REQUIRE(s.pipe.last_column == 200);
+        REQUIRE(s.valid_columns == kWidth - 8);
+        REQUIRE(s.column_class[150] == ColumnClass::Pipe);
+        REQUIRE(s.column_class[50] == ColumnClass::Seabed);
+        REQUIRE(s.column_class[98] == ColumnClass::None);
+    }
+    // Centres: painted 1/4 px below the integer row; the tent's sampling error is far below 1/32 px.
+    REQUIRE(std::abs(r.stripes[0].centre_v_q8[150] - ((kSeabed1 - kRaise) * 256 + 64)) <= 8);
+    REQUIRE(std::abs(r.stripes[1].centre_v_q8[20] - (kSeabed2 * 256 + 64)) <= 8);
+    REQUIRE(r.boundary.p1l.u_q8 == 100 * 256);
+    REQUIRE(r.boundary.p1r.u_q8 == 200 * 256);
+    REQUIRE(r.boundary.p2l.u_q8 == 100 * 256);
+    REQUIRE(std::abs(r.boundary.p2r.v_q8 - ((kSeabed2 - kRaise) * 256 + 64)) <= 8);
+    REQUIRE(r.centroid.u_q8 == 150 * 256);
+    REQUIRE(std::abs(r.centroid.v_q8 - ((kSeabed1 + kSeabed2) / 2 - kRaise) * 256 - 64) <= 8);
+}
+
+TEST_CASE("a yawed pipe crosses the two stripes at different columns", "[stripe][extractor]") {
+    FramePainter f(kWidth, kHeight, 8);
+    paint_stripe(f, kSeabed1, {80, 170});
+    paint_stripe(f, kSeabed2, {140, 250});
+    const FrameResult& r = extract(f);
+    REQUIRE(r.status == FrameStatus::FeaturesFound);
+    REQUIRE(r.stripes[0].pipe.first_column == 80);
+    REQUIRE(r.stripes[0].pipe.last_column == 170);
+    REQUIRE(r.stripes[1].pipe.first_column == 140);
+    REQUIRE(r.stripes[1].pipe.last_column == 250);
+}
+
+TEST_CASE("no pipe in view: both stripes, no features", "[stripe][extractor]") {
+    FramePainter f(kWidth, kHeight, 8);
+    paint_stripe(f, kSeabed1, {});
+    paint_stripe(f, kSeabed2, {});
+    const FrameResult& r = extract(f);
+    REQUIRE(r.status == FrameStatus::PipeNotInView);
+    REQUIRE(r.stripes[0].status == StripeStatus::NoPipe);
+    REQUIRE(r.stripes[0].valid_columns == kWidth);
+    REQUIRE(r.stripes[1].column_class[10] == ColumnClass::Seabed);
+}
+
+TEST_CASE("only one stripe visible", "[stripe][extractor]") {
+    FramePainter f(kWidth, kHeight, 8);
+    paint_stripe(f, kSeabed2, {100, 200});
+    const FrameResult& r = extract(f);
+    REQUIRE(r.status == FrameStatus::OneStripe);
+    REQUIRE(r.stripes[0].status == StripeStatus::NotFound);
+    REQUIRE(r.stripes[1].status == StripeStatus::PipeFound);  // the lone stripe is laser 2's
+}
+
+TEST_CASE("a pipe at the image edge gives no boundary point there", "[stripe][extractor]") {
+    FramePainter f(kWidth, kHeight, 8);
+    paint_stripe(f, kSeabed1, {0, 90});
+    paint_stripe(f, kSeabed2, {0, 90});
+    const FrameResult& r = extract(f);
+    REQUIRE(r.status == FrameStatus::PipeAtImageEdge);
+    REQUIRE(r.stripes[0].status == StripeStatus::PipeAtImageEdge);
+    REQUIRE(r.stripes[0].pipe.last_column == 90);
+}
+
+TEST_CASE("a pipe on one stripe only", "[stripe][extractor]") {
+    FramePainter f(kWidth, kHeight, 8);
+    paint_stripe(f, kSeabed1, {100, 200});
+    paint_stripe(f, kSeabed2, {});
+    const FrameResult& r = extract(f);
+    REQUIRE(r.status == FrameStatus::PipeOnOneStripe);
+}
+
+TEST_CASE("a dark frame has no stripe", "[stripe][extractor]") {
+    FramePainter f(kWidth, kHeight, 8);
+    f.noise(3, 7);
+    const FrameResult& r = extract(f);
+    REQUIRE(r.status == FrameStatus::NoStripe);
+    REQUIRE(r.stripes[0].valid_columns == 0);
+    REQUIRE(r.stripes[1].valid_columns == 0);
+}
+
+TEST_CASE("noise and speckle blobs do not move the features", "[stripe][extractor]") {
+    FramePainter f(kWidth, kHeight, 8);
+    paint_stripe(f, kSeabed1, {100, 200});
+    paint_stripe(f, kSeabed2, {100, 200});
+    f.noise(4, 12345);
+    f.blob(30, 150, 2, 250);  // marine snow inside laser 1's region
+    f.blob(250, 75, 2, 250);  // and laser 2's
+    const FrameResult& r = extract(f);
+    REQUIRE(r.status == FrameStatus::FeaturesFound);
+    REQUIRE(r.stripes[0].blobs_removed >= 1);
+    REQUIRE(r.stripes[1].blobs_removed >= 1);
+    REQUIRE(r.stripes[0].pipe.first_column == 100);
+    REQUIRE(r.stripes[1].pipe.last_column == 200);
+    for (std::uint16_t u = 0; u < kWidth; ++u) {
+        if (r.stripes[0].column_class[u] == ColumnClass::Seabed) {
+            REQUIRE(std::abs(r.stripes[0].centre_v_q8[u] - (kSeabed1 * 256 + 64)) <= 64);  // 1/4 px
+        }
+    }
+}
+
+TEST_CASE("a frame of the wrong size is refused", "[stripe][extractor]") {
+    FramePainter f(kWidth + 2, kHeight, 8);
+    static StripeExtractor extractor;
+    REQUIRE(extractor.configure(small_frame_settings()).ok);
+    REQUIRE(extractor.extract(f.view()).status == FrameStatus::FrameMismatch);
+    REQUIRE(extractor.extract(slv::image::ImageView{}).status == FrameStatus::FrameMismatch);
+}

@@ -1,0 +1,97 @@
+// Otsu's threshold in exact integer arithmetic.
+#include <catch2/catch.hpp>
+
+#include "slv/stripe/otsu.hpp"
+
+using namespace slv::stripe;
+
+TEST_CASE("Otsu on two spikes takes the first threshold that separates them", "[stripe][otsu]") {
+    Histogram h{};
+    h[10] = 900;
+    h[200] = 100;
+    const OtsuResult r = otsu_threshold(h);
+    REQUIRE(r.separable);
+    REQUIRE(r.threshold == 10);  // every t in [10, 199] separates equally well; the first wins
+    REQUIRE(r.background_mean == 10);
+    REQUIRE(r.foreground_mean == 200);
+}
+
+TEST_CASE("Otsu of a single gray value is not separable", "[stripe][otsu]") {
+    Histogram h{};
+    h[77] = 5000;
+    const OtsuResult r = otsu_threshold(h);
+    REQUIRE_FALSE(r.separable);
+    REQUIRE(r.threshold == 0);
+}
+
+TEST_CASE("Otsu of an empty histogram is not separable", "[stripe][otsu]") {
+    const Histogram h{};
+    REQUIRE_FALSE(otsu_threshold(h).separable);
+}
+
+TEST_CASE("Otsu of a uniform histogram splits it in the middle", "[stripe][otsu]") {
+    Histogram h{};
+    h.fill(100);
+    const OtsuResult r = otsu_threshold(h);
+    REQUIRE(r.threshold == 127);
+    REQUIRE(r.background_mean == 64);   // mean of 0..127 = 63.5, rounded half up
+    REQUIRE(r.foreground_mean == 192);  // mean of 128..255 = 191.5
+}
+
+TEST_CASE("Otsu matches a brute-force search on a three-mode histogram", "[stripe][otsu]") {
+    Histogram h{};
+    for (int g = 0; g < 256; ++g) {
+        // Background hump near 12, stripe flank, stripe core near 180.
+        const int a = g < 30 ? 4000 - (g - 12) * (g - 12) * 10 : 0;
+        const int b = (g >= 40 && g < 120) ? 30 : 0;
+        const int c = (g >= 150 && g < 220) ? 200 - (g - 180) * (g - 180) / 8 : 0;
+        h[static_cast<std::size_t>(g)] = static_cast<std::uint32_t>((a > 0 ? a : 0) + b + (c > 0 ? c : 0));
+    }
+    // Brute force in long double of the between-class variance, first maximum.
+    long double total = 0;
+    long double sum = 0;
+    for (int g = 0; g < 256; ++g) {
+        total += h[static_cast<std::size_t>(g)];
+        sum += static_cast<long double>(g) * h[static_cast<std::size_t>(g)];
+    }
+    long double w0 = 0;
+    long double s0 = 0;
+    long double best = -1;
+    int best_t = -1;
+    for (int t = 0; t < 256; ++t) {
+        w0 += h[static_cast<std::size_t>(t)];
+        s0 += static_cast<long double>(t) * h[static_cast<std::size_t>(t)];
+        const long double w1 = total - w0;
+        if (w0 == 0 || w1 == 0) {
+            continue;
+        }
+        const long double d = s0 / w0 - (sum - s0) / w1;
+        const long double sigma = w0 * w1 * d * d;
+        if (sigma > best) {
+            best = sigma;
+            best_t = t;
+        }
+    }
+    REQUIRE(otsu_threshold(h).threshold == best_t);
+}
+
+TEST_CASE("Otsu on the largest region does not overflow", "[stripe][otsu]") {
+    Histogram h{};
+    h[0] = 1280U * 1024U - 1000U;
+    h[255] = 1000;
+    const OtsuResult r = otsu_threshold(h);
+    REQUIRE(r.separable);
+    REQUIRE(r.threshold == 0);
+    REQUIRE(r.foreground_mean == 255);
+}
+
+TEST_CASE("histogram_of_rows counts only the rows asked for", "[stripe][otsu]") {
+    std::array<std::uint8_t, 12> px{1, 1, 1, 2, 2, 2, 3, 3, 3, 4, 4, 4};
+    const slv::image::ImageView view{px.data(), 3, 4, 3};
+    Histogram h{};
+    histogram_of_rows(view, RowRange{1, 2}, h);
+    REQUIRE(h[1] == 0);
+    REQUIRE(h[2] == 3);
+    REQUIRE(h[3] == 3);
+    REQUIRE(h[4] == 0);
+}
