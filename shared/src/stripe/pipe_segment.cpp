@@ -21,15 +21,72 @@ bool split_into_pieces(const ColumnCentres& centres, std::uint16_t width, const 
             if (search.piece_count == kMaxPieces) {
                 return false;
             }
-            search.pieces[search.piece_count++] = StripePiece{u, u, 0, 0, false};
+            search.pieces[search.piece_count++] = StripePiece{u, u, 0, false};
         }
         StripePiece& piece = search.pieces[search.piece_count - 1];
         piece.last = u;
         ++piece.columns;
-        piece.sum_v_q8 += centres.v_q8[u];
         last_valid = u;
     }
     return true;
+}
+
+// The seabed under a stripe as a line v = mean_v + slope (u - mean_u): a rolled vehicle tilts the
+// stripe, so one row cannot tell a pipe piece from the seabed across the whole image.
+struct SeabedLine {
+    std::int32_t reference_q8 = 0;  // row the fit is relative to (Q23.8)
+    std::int32_t mean_u = 0;        // Q0, centred columns (u - 640)
+    std::int32_t mean_dv_q8 = 0;    // mean row offset from the reference, Q23.8
+    std::int64_t slope_q24 = 0;     // Q8 rows per column, with 16 more fractional bits
+
+    [[nodiscard]] std::int32_t at(std::uint16_t u) const {
+        const std::int64_t du = std::int64_t{u} - 640 - mean_u;
+        return reference_q8 + mean_dv_q8 + static_cast<std::int32_t>((du * slope_q24) / 65536);
+    }
+};
+
+// Least-squares line through the valid columns within `band_q8` of `line`. Offsets are kept below
+// 255 px (65280 in Q8) and columns centred (|u - 640| <= 640), so with n <= 1280:
+// n * sum(du * dv) < 1280 * 1280 * 640 * 65280 < 2^46, shifted by 16 < 2^62: fits int64.
+SeabedLine fit_seabed_line(const ColumnCentres& centres, std::uint16_t width, const SeabedLine& line,
+                           std::int32_t band_q8) {
+    std::int64_t n = 0;
+    std::int64_t su = 0;
+    std::int64_t sv = 0;
+    std::int64_t suu = 0;
+    std::int64_t suv = 0;
+    for (std::uint16_t u = 0; u < width; ++u) {
+        if (centres.state[u] != ColumnState::Valid) {
+            continue;
+        }
+        const std::int32_t offset = centres.v_q8[u] - line.at(u);
+        const std::int32_t dv = centres.v_q8[u] - line.reference_q8;
+        if (abs_difference(offset, 0) > band_q8 || abs_difference(dv, 0) >= 65280) {
+            continue;
+        }
+        const std::int64_t du = std::int64_t{u} - 640;
+        ++n;
+        su += du;
+        sv += dv;
+        suu += du * du;
+        suv += du * dv;
+    }
+    const std::int64_t denominator = n * suu - su * su;  // < 1280 * 1280 * 640^2 < 2^40
+    if (n < 16 || denominator <= 0) {
+        return line;  // too few seabed columns to fit: keep the previous line
+    }
+    SeabedLine fitted;
+    fitted.reference_q8 = line.reference_q8;
+    fitted.mean_u = static_cast<std::int32_t>(su / n);
+    fitted.mean_dv_q8 = static_cast<std::int32_t>(sv / n);
+    // A stripe steeper than one row per column is no seabed (the vehicle does not roll 45 deg).
+    constexpr std::int64_t kMaxSlopeQ24 = std::int64_t{256} << 16;
+    const std::int64_t slope = ((n * suv - su * sv) * 65536) / denominator;
+    fitted.slope_q24 = slope > kMaxSlopeQ24 ? kMaxSlopeQ24 : (slope < -kMaxSlopeQ24 ? -kMaxSlopeQ24 : slope);
+    // The line must pass through (mean_u, mean_dv) exactly as computed with the integer mean.
+    const std::int64_t du_mean_error = su - std::int64_t{fitted.mean_u} * n;  // |.| < n
+    fitted.mean_dv_q8 -= static_cast<std::int32_t>((du_mean_error * fitted.slope_q24) / (65536 * n));
+    return fitted;
 }
 
 // True if a column just beyond the segment end (within the gap tolerance) left the region.
@@ -63,11 +120,25 @@ void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const 
         return;
     }
     const std::int32_t min_offset_q8 = std::int32_t{settings.min_pipe_offset} << 8;
+    // The seabed line, refined from the seabed row of eq. 4: each pass fits the columns within half
+    // the pipe offset of the previous line.
+    SeabedLine seabed;
+    seabed.reference_q8 = settings.seabed_row_q8;
+    seabed.mean_u = 0;
+    for (int pass = 0; pass < 3; ++pass) {
+        seabed = fit_seabed_line(centres, width, seabed, min_offset_q8 / 2);
+    }
     for (std::uint8_t i = 0; i < search.piece_count; ++i) {
         StripePiece& piece = search.pieces[i];
-        const std::int32_t mean_q8 = piece.sum_v_q8 / piece.columns;
-        const std::int32_t towards_pipe = settings.pipe_side == PipeSide::Above ? settings.seabed_row_q8 - mean_q8
-                                                                                : mean_q8 - settings.seabed_row_q8;
+        // Mean offset of the piece from the seabed line (each |offset| < 2^18, sum < 2^29).
+        std::int32_t sum_offset = 0;
+        for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
+            if (centres.state[u] == ColumnState::Valid) {
+                sum_offset += centres.v_q8[u] - seabed.at(u);
+            }
+        }
+        const std::int32_t mean_offset = sum_offset / piece.columns;
+        const std::int32_t towards_pipe = settings.pipe_side == PipeSide::Above ? -mean_offset : mean_offset;
         // Without an eq. 4 pipe region a displaced piece is not trusted as the pipe.
         piece.on_pipe = settings.pipe_expected && towards_pipe >= min_offset_q8;
         if (piece.on_pipe) {

@@ -14,7 +14,6 @@ struct StripePiece {
     std::uint16_t first = 0;  // columns, inclusive
     std::uint16_t last = 0;
     std::uint16_t columns = 0;     // valid columns in the piece
-    std::int32_t sum_v_q8 = 0;     // <= 1280 x 1024 x 256 < 2^29
     bool on_pipe = false;
 };
 
@@ -38,8 +37,9 @@ struct PipeSearch {
 };
 
 // Pieces break where neighbouring valid columns differ by more than piece_jump or are separated by
-// more than max_column_gap columns without a centre. A piece is on the pipe if its mean row lies
-// at least min_pipe_offset towards the pipe side of the seabed row. The pipe segment spans the
+// more than max_column_gap columns without a centre. The seabed is a line fitted to the columns
+// near the seabed row (so a rolled, tilted stripe is still one seabed). A piece is on the pipe if
+// it lies on average at least min_pipe_offset towards the pipe side of that line. The pipe segment spans the
 // widest run of consecutive pipe pieces with no seabed piece between them. Writes each valid
 // column's class into `classes`.
 void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const PieceSettings& settings,

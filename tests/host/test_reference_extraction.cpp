@@ -1,0 +1,191 @@
+// The extraction core against frames of an independent physical model of the sensor
+// (../shared/reference/frames), with settings derived from each frame's own calibration.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "reference_frame.hpp"
+#include "slv/calibration/extraction_settings.hpp"
+#include "slv/stripe/extractor.hpp"
+
+using namespace slv;
+
+namespace {
+
+optics::SensorGeometry geometry_of(const test::ReferenceSensor& s) {
+    optics::SensorGeometry g;
+    g.camera = optics::CameraIntrinsics{s.intrinsics.fx, s.intrinsics.fy, s.intrinsics.u0, s.intrinsics.v0,
+                                        s.distortion.k1, s.distortion.k2, s.distortion.p1, s.distortion.p2,
+                                        s.distortion.k3, s.image_width, s.image_height};
+    g.port.normal = Eigen::Vector3d(s.port.normal[0], s.port.normal[1], s.port.normal[2]);
+    g.port.d0_mm = s.port.d0_mm;
+    g.port.glass_thickness_mm = s.port.glass_thickness_mm;
+    g.port.n_air = s.port.n_air;
+    g.port.n_glass = s.port.n_glass;
+    g.port.n_water = s.port.n_water;
+    for (std::size_t i = 0; i < 2; ++i) {
+        const auto& l = s.lasers.at(i);
+        g.lasers[i].origin_mm = Eigen::Vector3d(l.origin_mm[0], l.origin_mm[1], l.origin_mm[2]);
+        g.lasers[i].central_dir = Eigen::Vector3d(l.central_dir[0], l.central_dir[1], l.central_dir[2]);
+        g.lasers[i].fan_dir = Eigen::Vector3d(l.fan_dir[0], l.fan_dir[1], l.fan_dir[2]);
+        g.lasers[i].fan_half_angle_deg = l.fan_half_angle_deg;
+    }
+    return g;
+}
+
+struct Case {
+    test::ReferenceFrame frame;
+    stripe::ExtractionSettings settings;
+};
+
+Case load(const std::string& name) {
+    Case c{test::load_reference_frame(std::string(SLV_REFERENCE_DIR) + "/frames/" + name), {}};
+    calibration::SurveyGeometry survey;
+    survey.working_distance_mm = c.frame.T_world_cam[2][3];  // camera height above the seabed, looking down
+    const auto settings = calibration::derive_extraction_settings(geometry_of(c.frame.sensor), survey);
+    REQUIRE(settings.has_value());
+    c.settings = *settings;
+    return c;
+}
+
+struct StripeScore {
+    int visible = 0;  // columns with a ground-truth point
+    int found = 0;
+    int far = 0;      // found more than 2 px from every ground-truth point of the column
+    double rms = 0.0;
+};
+
+StripeScore score(const stripe::StripeProfile& p, const std::vector<test::ReferenceGtPoint>& gt, int laser) {
+    std::map<int, std::vector<double>> rows;  // column -> ground-truth rows (several pieces may share one)
+    for (const auto& g : gt) {
+        if (g.laser == laser) {
+            rows[static_cast<int>(std::lround(g.u))].push_back(g.v);
+        }
+    }
+    StripeScore s;
+    double sum2 = 0.0;
+    for (const auto& [u, vs] : rows) {
+        ++s.visible;
+        if (p.column_class[static_cast<std::size_t>(u)] == stripe::ColumnClass::None) {
+            continue;
+        }
+        ++s.found;
+        const double v = p.centre_v_q8[static_cast<std::size_t>(u)] / 256.0;
+        double best = 1e9;
+        for (double g : vs) {
+            best = std::abs(g - v) < std::abs(best) ? g - v : best;
+        }
+        if (std::abs(best) > 2.0) {
+            ++s.far;
+        } else {
+            sum2 += best * best;
+        }
+    }
+    s.rms = std::sqrt(sum2 / std::max(1, s.found - s.far));
+    return s;
+}
+
+void check_accuracy(const std::string& name) {
+    const Case c = load(name);
+    auto extractor = std::make_unique<stripe::StripeExtractor>();
+    REQUIRE(extractor->configure(c.settings).ok);
+    for (const bool clean : {true, false}) {
+        const stripe::FrameResult& r = extractor->extract((clean ? c.frame.image_clean : c.frame.image).view());
+        for (int laser = 1; laser <= 2; ++laser) {
+            const StripeScore s = score(r.stripes[static_cast<std::size_t>(laser - 1)], c.frame.ground_truth, laser);
+            INFO(name << (clean ? " clean" : " noisy") << " laser " << laser << ": found " << s.found << "/"
+                      << s.visible << ", far " << s.far << ", rms " << s.rms << " px");
+            CHECK(s.found >= 0.98 * s.visible);
+            CHECK(s.far == 0);
+            CHECK(s.rms <= (clean ? 0.05 : 0.3));
+        }
+    }
+}
+
+}  // namespace
+
+TEST_CASE("reference frames: >= 98 % of columns, none > 2 px off, RMS within bounds", "[reference][extraction]") {
+    check_accuracy("pb_straight_pipe_parallel");
+    check_accuracy("a_flat_seabed_450");
+    check_accuracy("d_plate_700");
+}
+
+TEST_CASE("reference frames: the layout derived from each calibration matches the image", "[reference][layout]") {
+    // The ground-truth seabed row of a laser at the middle column (the stripes curve slightly).
+    const auto middle_row = [](const Case& c, int laser) {
+        for (const auto& g : c.frame.ground_truth) {
+            if (g.laser == laser && std::lround(g.u) == 640 && g.object_type == "seabed") {
+                return g.v;
+            }
+        }
+        return -1.0;
+    };
+    // Parallel mounting: both pipes above their seabed segments ("first and third", paper Fig. 4).
+    Case c = load("pb_straight_pipe_parallel");
+    REQUIRE(c.settings.layout.lasers[0].pipe_side == stripe::PipeSide::Above);
+    REQUIRE(c.settings.layout.lasers[1].pipe_side == stripe::PipeSide::Above);
+    // The pipe covers the middle column here: compare with the seabed rows at the image border.
+    REQUIRE(std::abs(c.settings.layout.lasers[0].nominal_row - 670) <= 3);  // ground truth 669-671
+    REQUIRE(std::abs(c.settings.layout.lasers[1].nominal_row - 351) <= 4);  // 348-354
+    // Converging mounting: laser 1's pipe above, laser 2's below ("first and fourth").
+    for (const char* name : {"a_flat_seabed_450", "d_plate_700"}) {
+        c = load(name);
+        INFO(name);
+        REQUIRE(c.settings.layout.lasers[0].pipe_side == stripe::PipeSide::Above);
+        REQUIRE(c.settings.layout.lasers[1].pipe_side == stripe::PipeSide::Below);
+        REQUIRE(std::abs(c.settings.layout.lasers[0].nominal_row - middle_row(c, 1)) <= 1.0);
+        REQUIRE(std::abs(c.settings.layout.lasers[1].nominal_row - middle_row(c, 2)) <= 1.0);
+    }
+}
+
+TEST_CASE("straight pipe: both pipe segments and the four feature points are found", "[reference][features]") {
+    const Case c = load("pb_straight_pipe_parallel");
+    auto extractor = std::make_unique<stripe::StripeExtractor>();
+    REQUIRE(extractor->configure(c.settings).ok);
+    for (const bool clean : {true, false}) {
+        const stripe::FrameResult& r = extractor->extract((clean ? c.frame.image_clean : c.frame.image).view());
+        REQUIRE(r.status == stripe::FrameStatus::FeaturesFound);
+        const features::ImagePointQ8 points[4] = {r.boundary.p1l, r.boundary.p1r, r.boundary.p2l, r.boundary.p2r};
+        for (int i = 0; i < 4; ++i) {
+            const int laser = i < 2 ? 1 : 2;
+            // The ground-truth pipe segment of this laser: its first or last column.
+            double end_u = i % 2 == 0 ? 1e9 : -1e9;
+            for (const auto& g : c.frame.ground_truth) {
+                if (g.laser == laser && g.object_type == "pipe") {
+                    end_u = i % 2 == 0 ? std::min(end_u, g.u) : std::max(end_u, g.u);
+                }
+            }
+            const double u = points[i].u_q8 / 256.0;
+            double v_true = 0.0;
+            for (const auto& g : c.frame.ground_truth) {
+                if (g.laser == laser && g.object_type == "pipe" && std::lround(g.u) == std::lround(u)) {
+                    v_true = g.v;
+                }
+            }
+            INFO("point " << i << (clean ? " clean" : " noisy") << ": u " << u << " (pipe end " << end_u << "), v "
+                          << points[i].v_q8 / 256.0 << " (truth " << v_true << ")");
+            // The faint last columns of a grazing pipe flank may be lost: the ends lie within 4 columns.
+            CHECK(std::abs(u - end_u) <= 4.0);
+            CHECK(std::abs(points[i].v_q8 / 256.0 - v_true) <= (clean ? 0.2 : 1.0));
+        }
+    }
+}
+
+TEST_CASE("flat seabed and plate: no pipe is reported where there is none", "[reference][features]") {
+    for (const char* name : {"a_flat_seabed_450", "d_plate_700"}) {
+        const Case c = load(name);
+        auto extractor = std::make_unique<stripe::StripeExtractor>();
+        REQUIRE(extractor->configure(c.settings).ok);
+        const stripe::FrameResult& r = extractor->extract(c.frame.image.view());
+        INFO(name << ": " << stripe::describe(r.status));
+        REQUIRE(r.status == stripe::FrameStatus::PipeNotInView);
+        for (const auto& stripe : r.stripes) {
+            for (std::size_t u = 0; u < 1280; ++u) {
+                REQUIRE(stripe.column_class[u] != stripe::ColumnClass::Pipe);
+            }
+        }
+    }
+}

@@ -1,0 +1,167 @@
+// Writes the golden vectors of tests/golden/: synthetic frames (PGM) and, for them and for the
+// reference frames beside the checkout, the extraction settings and the host build's result.
+// Run once when the extraction's output is meant to change; both builds must then reproduce the
+// files bit for bit (tests/unit/test_golden_vectors.cpp). Usage: slv_make_golden_vectors <golden dir>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "../unit/golden_io.hpp"
+#include "pgm.hpp"
+#include "reference_frame.hpp"
+#include "slv/calibration/extraction_settings.hpp"
+#include "synthetic_frame.hpp"
+
+using namespace slv;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct SyntheticCase {
+    std::string name;
+    std::function<void(test::SyntheticFrameParams&, stripe::ExtractionSettings&)> setup;
+};
+
+// The generator's stripe 0 is the upper one (laser 2's place in the default layout), stripe 1 laser 1's.
+std::vector<SyntheticCase> synthetic_cases() {
+    return {
+        {"straight_pipe_noisy",
+         [](auto& p, auto&) {
+             p.seed = 11;
+             p.marine_snow_count = 40;
+         }},
+        {"yawed_pipe_rolled",
+         [](auto& p, auto&) {
+             p.seed = 12;
+             p.stripes[0].pipe.u_start = 520;
+             p.stripes[0].pipe.u_end = 1090;
+             p.stripes[1].pipe.u_start = 260;
+             p.stripes[1].pipe.u_end = 800;
+             p.stripes[0].slope = 0.01;
+             p.stripes[1].slope = 0.01;
+             p.stripes[0].pipe.shadow_after_px = 6;
+             p.stripes[1].pipe.shadow_before_px = 6;
+         }},
+        {"pipe_at_left_edge",
+         [](auto& p, auto&) {
+             p.seed = 13;
+             for (auto& s : p.stripes) {
+                 s.pipe.u_start = -200;
+                 s.pipe.u_end = 300;
+             }
+         }},
+        {"no_pipe_snow",
+         [](auto& p, auto&) {
+             p.seed = 14;
+             p.stripes[0].pipe.enabled = false;
+             p.stripes[1].pipe.enabled = false;
+             p.marine_snow_count = 120;
+         }},
+        {"one_stripe",
+         [](auto& p, auto&) {
+             p.seed = 15;
+             p.stripes[1].enabled = false;
+         }},
+        {"saturated_converging_small",
+         [](auto& p, auto& s) {
+             p.seed = 16;
+             p.width = 640;
+             p.height = 480;
+             p.stripes[0].v0 = 150;
+             p.stripes[1].v0 = 330;
+             p.stripes[0].amplitude_dn = 400;  // clipped at 255
+             p.stripes[1].amplitude_dn = 400;
+             for (auto& st : p.stripes) {
+                 st.pipe.u_start = 200;
+                 st.pipe.u_end = 420;
+                 st.pipe.edge_step_px = 8;
+                 st.pipe.arc_height_px = 8;
+             }
+             p.stripes[1].pipe.direction = test::PipeDirection::TowardsLargerV;
+             s.image_width = 640;
+             s.image_height = 480;
+             s.max_pipe_offset = 60;
+             s.region_half_width = 30;
+             s.layout.lasers[0] = stripe::LaserStripeLayout{stripe::PipeSide::Below, 330};
+             s.layout.lasers[1] = stripe::LaserStripeLayout{stripe::PipeSide::Above, 150};
+         }},
+    };
+}
+
+optics::SensorGeometry geometry_of(const test::ReferenceSensor& s) {
+    optics::SensorGeometry g;
+    g.camera = optics::CameraIntrinsics{s.intrinsics.fx, s.intrinsics.fy, s.intrinsics.u0, s.intrinsics.v0,
+                                        s.distortion.k1, s.distortion.k2, s.distortion.p1, s.distortion.p2,
+                                        s.distortion.k3, s.image_width, s.image_height};
+    g.port.normal = Eigen::Vector3d(s.port.normal[0], s.port.normal[1], s.port.normal[2]);
+    g.port.d0_mm = s.port.d0_mm;
+    g.port.glass_thickness_mm = s.port.glass_thickness_mm;
+    g.port.n_air = s.port.n_air;
+    g.port.n_glass = s.port.n_glass;
+    g.port.n_water = s.port.n_water;
+    for (std::size_t i = 0; i < 2; ++i) {
+        const auto& l = s.lasers.at(i);
+        g.lasers[i].origin_mm = Eigen::Vector3d(l.origin_mm[0], l.origin_mm[1], l.origin_mm[2]);
+        g.lasers[i].central_dir = Eigen::Vector3d(l.central_dir[0], l.central_dir[1], l.central_dir[2]);
+        g.lasers[i].fan_dir = Eigen::Vector3d(l.fan_dir[0], l.fan_dir[1], l.fan_dir[2]);
+    }
+    return g;
+}
+
+void write_expected(const fs::path& path, const std::string& frame_ref, const stripe::ExtractionSettings& settings,
+                    const image::ImageView& view) {
+    auto extractor = std::make_unique<stripe::StripeExtractor>();
+    const auto check = extractor->configure(settings);
+    if (!check.ok) {
+        throw std::runtime_error(std::string("settings refused: ") + check.field + ": " + check.reason);
+    }
+    const stripe::FrameResult& r = extractor->extract(view);
+    std::ofstream out(path, std::ios::binary);
+    out << "# slv golden vector 1: settings and the expected extraction result\n";
+    out << "frame " << frame_ref << "\n";
+    out << test::golden::format_settings(settings) << test::golden::format_result(r, view.width);
+    std::printf("%-40s %s\n", path.filename().c_str(), stripe::describe(r.status));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc != 3) {
+        std::fprintf(stderr, "usage: %s <golden dir> <reference dir>\n", argv[0]);
+        return 2;
+    }
+    const fs::path golden = argv[1];
+    const fs::path reference = argv[2];
+    std::ofstream manifest(golden / "manifest.txt", std::ios::binary);
+    for (const auto& c : synthetic_cases()) {
+        test::SyntheticFrameParams params;
+        stripe::ExtractionSettings settings;
+        c.setup(params, settings);
+        const test::SyntheticFrame frame = test::generate_synthetic_frame(params);
+        test::write_pgm(golden / (c.name + ".pgm"), frame.image);
+        write_expected(golden / (c.name + ".expected"), "golden:" + c.name + ".pgm", settings, frame.image.view());
+        manifest << c.name << "\n";
+    }
+    for (const char* name : {"pb_straight_pipe_parallel", "a_flat_seabed_450", "d_plate_700"}) {
+        const test::ReferenceFrame frame = test::load_reference_frame(reference / "frames" / name);
+        calibration::SurveyGeometry survey;
+        survey.working_distance_mm = frame.T_world_cam[2][3];
+        const auto settings = calibration::derive_extraction_settings(geometry_of(frame.sensor), survey);
+        if (!settings) {
+            std::fprintf(stderr, "%s: no settings derivable\n", name);
+            return 1;
+        }
+        for (const bool clean : {false, true}) {
+            const std::string file = std::string("frames/") + name + (clean ? "/frame_0000_clean.pgm" : "/frame_0000.pgm");
+            const std::string case_name = std::string("reference_") + name + (clean ? "_clean" : "_noisy");
+            write_expected(golden / (case_name + ".expected"), "reference:" + file, *settings,
+                           (clean ? frame.image_clean : frame.image).view());
+            manifest << case_name << "\n";
+        }
+    }
+    return 0;
+}

@@ -1,0 +1,148 @@
+#pragma once
+// Golden vectors: a frame (binary PGM) and a text file holding the extraction settings and the
+// expected result, shared by the host and the Cortex-M7 builds (the target reads the files through
+// semihosting). C stdio only, so the same code runs on both.
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "slv/stripe/extractor.hpp"
+
+namespace slv::test::golden {
+
+struct Frame {
+    std::uint16_t width = 0;
+    std::uint16_t height = 0;
+    std::vector<std::uint8_t> pixels;
+    [[nodiscard]] image::ImageView view() const { return image::ImageView{pixels.data(), width, height, width}; }
+};
+
+// Reads a binary PGM (P5, maxval 255, no comments: the golden files are written that way).
+inline bool read_pgm(const std::string& path, Frame& frame) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (f == nullptr) {
+        return false;
+    }
+    unsigned width = 0;
+    unsigned height = 0;
+    unsigned maxval = 0;
+    const bool header = std::fscanf(f, "P5 %u %u %u", &width, &height, &maxval) == 3 && std::fgetc(f) != EOF;
+    bool ok = header && maxval == 255 && width > 0 && height > 0 && width <= 1280 && height <= 1024;
+    if (ok) {
+        frame.width = static_cast<std::uint16_t>(width);
+        frame.height = static_cast<std::uint16_t>(height);
+        frame.pixels.assign(std::size_t{width} * height, 0);
+        std::setvbuf(f, nullptr, _IONBF, 0);  // one semihosting read for the whole frame on the target
+        ok = std::fread(frame.pixels.data(), 1, frame.pixels.size(), f) == frame.pixels.size();
+    }
+    std::fclose(f);
+    return ok;
+}
+
+inline bool read_text(const std::string& path, std::string& text) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (f == nullptr) {
+        return false;
+    }
+    text.clear();
+    char buffer[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) {
+        text.append(buffer, n);
+    }
+    std::fclose(f);
+    return true;
+}
+
+inline void append(std::string& out, const char* format, long a = 0, long b = 0, long c = 0, long d = 0) {
+    char line[160];
+    std::snprintf(line, sizeof line, format, a, b, c, d);
+    out += line;
+}
+
+// Every setting, one "setting <name> <value>" line each, in a fixed order.
+#define SLV_GOLDEN_SETTINGS(X)                                                                      \
+    X(image_width) X(image_height) X(roi_half_width) X(diff_half_width) X(region_half_width)        \
+    X(min_peak_separation) X(min_peak_excess) X(max_pipe_offset) X(min_contrast) X(low_threshold_q8) \
+    X(min_blob_area) X(max_stripe_thickness) X(centre_fringe) X(piece_jump) X(max_column_gap)        \
+    X(min_pipe_offset) X(min_pipe_columns)
+
+inline std::string format_settings(const stripe::ExtractionSettings& s) {
+    std::string out;
+#define SLV_FORMAT_SETTING(name) append(out, "setting " #name " %ld\n", static_cast<long>(s.name));
+    SLV_GOLDEN_SETTINGS(SLV_FORMAT_SETTING)
+#undef SLV_FORMAT_SETTING
+    for (long laser = 0; laser < 2; ++laser) {
+        const auto& l = s.layout.lasers[static_cast<std::size_t>(laser)];
+        append(out, "layout %ld %ld %ld\n", laser, l.pipe_side == stripe::PipeSide::Above ? 0L : 1L, l.nominal_row);
+    }
+    return out;
+}
+
+// Parses the lines written by format_settings (other lines are ignored). False if one is missing.
+inline bool parse_settings(const std::string& text, stripe::ExtractionSettings& s) {
+    int found = 0;
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t end = text.find('\n', start);
+        end = end == std::string::npos ? text.size() : end;
+        const std::string line = text.substr(start, end - start);
+        start = end + 1;
+        char name[64];
+        long value = 0;
+        long laser = 0;
+        long side = 0;
+        long row = 0;
+        if (std::sscanf(line.c_str(), "setting %63s %ld", name, &value) == 2) {
+#define SLV_PARSE_SETTING(field)                                 \
+    if (std::strcmp(name, #field) == 0) {                        \
+        s.field = static_cast<decltype(s.field)>(value);         \
+        ++found;                                                 \
+    }
+            SLV_GOLDEN_SETTINGS(SLV_PARSE_SETTING)
+#undef SLV_PARSE_SETTING
+        } else if (std::sscanf(line.c_str(), "layout %ld %ld %ld", &laser, &side, &row) == 3 && laser >= 0 &&
+                   laser < 2) {
+            s.layout.lasers[static_cast<std::size_t>(laser)] =
+                stripe::LaserStripeLayout{side == 0 ? stripe::PipeSide::Above : stripe::PipeSide::Below,
+                                          static_cast<std::uint16_t>(row)};
+            ++found;
+        }
+    }
+    return found == 17 + 2;
+}
+
+// The result as text: frame summary, each stripe's summary and every valid column.
+inline std::string format_result(const stripe::FrameResult& r, std::uint16_t width) {
+    std::string out = "result\n";
+    append(out, "status %ld\n", static_cast<long>(r.status));
+    append(out, "eq2 max_row %ld roi %ld %ld\n", r.max_sum_row, r.roi_top, r.roi_bottom);
+    out += "peaks";
+    for (std::uint8_t i = 0; i < r.peak_count; ++i) {
+        append(out, " %ld", r.peak_rows[i]);
+    }
+    out += "\n";
+    const features::ImagePointQ8 points[5] = {r.boundary.p1l, r.boundary.p1r, r.boundary.p2l, r.boundary.p2r, r.centroid};
+    for (const auto& p : points) {
+        append(out, "point %ld %ld\n", p.u_q8, p.v_q8);
+    }
+    for (long laser = 0; laser < 2; ++laser) {
+        const stripe::StripeProfile& s = r.stripes[static_cast<std::size_t>(laser)];
+        append(out, "stripe %ld status %ld pipe_peak %ld %ld\n", laser, static_cast<long>(s.status), s.has_pipe_peak ? 1L : 0L,
+               s.pipe_peak_row);
+        append(out, "  seabed_peak %ld region %ld %ld\n", s.seabed_peak_row, s.region_top, s.region_bottom);
+        append(out, "  threshold %ld background %ld blobs %ld removed %ld\n", s.threshold, s.background, s.blobs_kept,
+               s.blobs_removed);
+        append(out, "  valid %ld pipe %ld %ld\n", s.valid_columns, s.pipe.first_column, s.pipe.last_column);
+        for (std::uint16_t u = 0; u < width; ++u) {
+            if (s.column_class[u] != stripe::ColumnClass::None) {
+                append(out, "c %ld %ld %ld %ld\n", u, static_cast<long>(s.column_class[u]), s.centre_v_q8[u], s.peak[u]);
+            }
+        }
+    }
+    return out;
+}
+
+}  // namespace slv::test::golden
