@@ -1,1 +1,2 @@
-# Host tools (CLI, viewer, recorder, flasher, simulator, evaluation).
+# Host tools: command-line tools (later: viewer, recorder, flasher, simulator, evaluation).
+add_subdirectory(extract)

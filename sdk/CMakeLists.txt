@@ -1,7 +1,8 @@
 # The host SDK: optics through the flat port, calibration-derived settings (later: transports,
 # triangulation, DVL fusion, point clouds, tracking control).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
 file(GLOB_RECURSE SLV_SDK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(slv_sdk STATIC ${SLV_SDK_SOURCES})
 target_include_directories(slv_sdk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(slv_sdk PUBLIC slv_shared Eigen3::Eigen PRIVATE slv_warnings)
+target_link_libraries(slv_sdk PUBLIC slv_shared Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE slv_warnings)

@@ -92,26 +92,6 @@ std::vector<SyntheticCase> synthetic_cases() {
     };
 }
 
-optics::SensorGeometry geometry_of(const test::ReferenceSensor& s) {
-    optics::SensorGeometry g;
-    g.camera = optics::CameraIntrinsics{s.intrinsics.fx, s.intrinsics.fy, s.intrinsics.u0, s.intrinsics.v0,
-                                        s.distortion.k1, s.distortion.k2, s.distortion.p1, s.distortion.p2,
-                                        s.distortion.k3, s.image_width, s.image_height};
-    g.port.normal = Eigen::Vector3d(s.port.normal[0], s.port.normal[1], s.port.normal[2]);
-    g.port.d0_mm = s.port.d0_mm;
-    g.port.glass_thickness_mm = s.port.glass_thickness_mm;
-    g.port.n_air = s.port.n_air;
-    g.port.n_glass = s.port.n_glass;
-    g.port.n_water = s.port.n_water;
-    for (std::size_t i = 0; i < 2; ++i) {
-        const auto& l = s.lasers.at(i);
-        g.lasers[i].origin_mm = Eigen::Vector3d(l.origin_mm[0], l.origin_mm[1], l.origin_mm[2]);
-        g.lasers[i].central_dir = Eigen::Vector3d(l.central_dir[0], l.central_dir[1], l.central_dir[2]);
-        g.lasers[i].fan_dir = Eigen::Vector3d(l.fan_dir[0], l.fan_dir[1], l.fan_dir[2]);
-    }
-    return g;
-}
-
 void write_expected(const fs::path& path, const std::string& frame_ref, const stripe::ExtractionSettings& settings,
                     const image::ImageView& view) {
     auto extractor = std::make_unique<stripe::StripeExtractor>();
@@ -150,7 +130,7 @@ int main(int argc, char** argv) {
         const test::ReferenceFrame frame = test::load_reference_frame(reference / "frames" / name);
         calibration::SurveyGeometry survey;
         survey.working_distance_mm = frame.T_world_cam[2][3];
-        const auto settings = calibration::derive_extraction_settings(geometry_of(frame.sensor), survey);
+        const auto settings = calibration::derive_extraction_settings(frame.geometry, survey);
         if (!settings) {
             std::fprintf(stderr, "%s: no settings derivable\n", name);
             return 1;

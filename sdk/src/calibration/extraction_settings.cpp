@@ -76,10 +76,12 @@ std::optional<stripe::ExtractionSettings> derive_extraction_settings(const optic
         layout.pipe_side = *pipe_top < *seabed ? stripe::PipeSide::Above : stripe::PipeSide::Below;
         largest_offset = std::max(largest_offset, std::abs(*pipe_top - *seabed));
     }
-    // Peaks of one stripe lie at most the pipe's offset apart (a quarter more for range changes);
-    // a pipe segment spans from its top down to its silhouette, about half that offset.
+    // Peaks of one stripe lie at most the pipe's offset apart (a quarter more for range changes).
+    // A stripe's region spans from its pipe peak (the pipe's top, the extreme row) to its seabed
+    // peak, widened by h_t: enough for the stripe's thickness, a little roll and a pipe top a bit
+    // beyond the peak row, so h_t grows only slowly with the offset.
     base.max_pipe_offset = static_cast<std::uint16_t>(std::ceil(1.25 * largest_offset) + 2.0);
-    base.region_half_width = static_cast<std::uint16_t>(std::clamp(std::ceil(0.6 * largest_offset) + 8.0, 24.0, 255.0));
+    base.region_half_width = static_cast<std::uint16_t>(std::clamp(std::ceil(0.2 * largest_offset) + 16.0, 24.0, 64.0));
     return base;
 }
 

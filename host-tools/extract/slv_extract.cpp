@@ -1,0 +1,166 @@
+// slv-extract: runs the sensor's stripe extraction (the code the firmware runs) on frames and
+// prints what it found: both stripes, the pipe segments, eq. 5's boundary points, eq. 8's centroid
+// and eq. 7's check between consecutive frames.
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "slv/calibration/extraction_settings.hpp"
+#include "slv/calibration/sensor_json.hpp"
+#include "slv/features/feature_check.hpp"
+#include "slv/io/pgm.hpp"
+#include "slv/stripe/extractor.hpp"
+
+using namespace slv;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Job {
+    fs::path frame;
+    fs::path calibration;
+    double working_distance_mm = 0.0;
+};
+
+double px(std::int32_t q8) { return q8 / 256.0; }
+
+const char* describe(features::FeatureVerdict verdict) {
+    switch (verdict) {
+        case features::FeatureVerdict::Accepted: return "accepted";
+        case features::FeatureVerdict::Rejected: return "rejected (the centroid jumped)";
+        case features::FeatureVerdict::NoReference: return "no previous frame with features";
+    }
+    return "unknown";
+}
+
+// A reference folder holds frame_0000.pgm with its calibration and camera height in frame_0000.json.
+std::vector<Job> reference_jobs(const fs::path& frames_dir) {
+    std::vector<Job> jobs;
+    for (const char* name : {"pb_straight_pipe_parallel", "a_flat_seabed_450", "d_plate_700"}) {
+        const fs::path folder = frames_dir / name;
+        std::ifstream in(folder / "frame_0000.json");
+        if (!in) {
+            throw std::runtime_error("cannot open " + (folder / "frame_0000.json").string() +
+                                     " (pass --reference with the folder holding frames/)");
+        }
+        const auto doc = nlohmann::json::parse(in);
+        const double height = doc.at("camera_pose").at("T_world_cam").at(2).at(3).get<double>();
+        jobs.push_back({folder / "frame_0000_clean.pgm", folder / "frame_0000.json", height});
+        jobs.push_back({folder / "frame_0000.pgm", folder / "frame_0000.json", height});
+    }
+    return jobs;
+}
+
+void print_result(const stripe::FrameResult& r, double milliseconds) {
+    std::printf("  frame: %s  (%.2f ms)\n", stripe::describe(r.status), milliseconds);
+    std::printf("  eq. 2: row of maximum sum %u, ROI rows %u-%u; minima of T at rows", r.max_sum_row, r.roi_top,
+                r.roi_bottom);
+    for (std::uint8_t i = 0; i < r.peak_count; ++i) {
+        std::printf(" %u", r.peak_rows[i]);
+    }
+    std::printf("\n");
+    for (int laser = 0; laser < 2; ++laser) {
+        const stripe::StripeProfile& s = r.stripes[static_cast<std::size_t>(laser)];
+        std::printf("  laser %d: %s\n", laser + 1, stripe::describe(s.status));
+        if (s.status == stripe::StripeStatus::NotFound) {
+            continue;
+        }
+        std::printf("    region rows %u-%u, seabed row %u", s.region_top, s.region_bottom, s.seabed_peak_row);
+        if (s.has_pipe_peak) {
+            std::printf(", pipe row %u", s.pipe_peak_row);
+        }
+        std::printf("; Otsu threshold %u over background %u; blobs kept %u, removed %u\n", s.threshold, s.background,
+                    s.blobs_kept, s.blobs_removed);
+        int on_pipe = 0;
+        for (const auto c : s.column_class) {
+            on_pipe += c == stripe::ColumnClass::Pipe ? 1 : 0;
+        }
+        std::printf("    centres in %u columns (%d on the pipe)", s.valid_columns, on_pipe);
+        if (s.pipe_segment_known()) {
+            std::printf("; pipe segment columns %u-%u", s.pipe.first_column, s.pipe.last_column);
+        }
+        std::printf("\n");
+    }
+    if (r.status == stripe::FrameStatus::FeaturesFound) {
+        const auto& b = r.boundary;
+        std::printf("  eq. 5 boundary points (u, v): p1l (%.2f, %.2f) p1r (%.2f, %.2f) p2l (%.2f, %.2f) p2r (%.2f, %.2f)\n",
+                    px(b.p1l.u_q8), px(b.p1l.v_q8), px(b.p1r.u_q8), px(b.p1r.v_q8), px(b.p2l.u_q8), px(b.p2l.v_q8),
+                    px(b.p2r.u_q8), px(b.p2r.v_q8));
+        std::printf("  eq. 8 centroid: (%.2f, %.2f)\n", px(r.centroid.u_q8), px(r.centroid.v_q8));
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Runs the SLV sensor's stripe extraction on frames and prints what it found."};
+    std::vector<std::string> frames;
+    std::string calibration;
+    double working_distance = 450.0;
+    std::string reference = SLV_DEFAULT_REFERENCE_DIR;
+    app.add_option("frames", frames, "PGM frames (8-bit, P5); without any, the reference frames are used");
+    app.add_option("-c,--calibration", calibration, "sensor calibration JSON (needed with frames)");
+    app.add_option("-d,--working-distance", working_distance, "camera to seabed, mm")->check(CLI::Range(50.0, 5000.0));
+    app.add_option("--reference", reference, "folder with the reference material (holds frames/)");
+    CLI11_PARSE(app, argc, argv);
+
+    try {
+        std::vector<Job> jobs;
+        if (frames.empty()) {
+            std::printf("No frames given: running on the reference frames in %s/frames\n", reference.c_str());
+            jobs = reference_jobs(fs::path(reference) / "frames");
+        } else {
+            if (calibration.empty()) {
+                std::fprintf(stderr, "error: frames need --calibration (the sensor JSON they were taken with)\n");
+                return 2;
+            }
+            for (const auto& f : frames) {
+                jobs.push_back({f, calibration, working_distance});
+            }
+        }
+        auto extractor = std::make_unique<stripe::StripeExtractor>();
+        features::FeatureCheck check;
+        for (const Job& job : jobs) {
+            const optics::SensorGeometry sensor = calibration::read_sensor_geometry(job.calibration);
+            calibration::SurveyGeometry survey;
+            survey.working_distance_mm = job.working_distance_mm;
+            const auto settings = calibration::derive_extraction_settings(sensor, survey);
+            if (!settings) {
+                std::fprintf(stderr, "error: %s: a laser's stripe is outside the image at %.0f mm; check the calibration and --working-distance\n",
+                             job.calibration.c_str(), job.working_distance_mm);
+                return 1;
+            }
+            const auto configured = extractor->configure(*settings);
+            if (!configured.ok) {
+                std::fprintf(stderr, "error: settings derived from %s refused: %s %s\n", job.calibration.c_str(),
+                             configured.field, configured.reason);
+                return 1;
+            }
+            const io::GrayImage image = io::read_pgm(job.frame);
+            std::printf("\n%s\n", job.frame.c_str());
+            const auto start = std::chrono::steady_clock::now();
+            const stripe::FrameResult& r = extractor->extract(image.view());
+            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            print_result(r, ms);
+            if (r.status == stripe::FrameStatus::FeaturesFound) {
+                const auto verdict = check.check(r.boundary);
+                std::printf("  eq. 7 against the previous frame: %s (du %.2f, dv %.2f px)\n", describe(verdict.verdict),
+                            px(verdict.du_q8), px(verdict.dv_q8));
+            } else {
+                check.mark_missing();
+            }
+        }
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
