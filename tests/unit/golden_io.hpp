@@ -65,7 +65,8 @@ inline void append(std::string& out, const char* format, long a = 0, long b = 0,
 // Every setting, one "setting <name> <value>" line each, in a fixed order.
 #define SLV_GOLDEN_SETTINGS(X)                                                                      \
     X(image_width) X(image_height) X(roi_half_width) X(diff_half_width) X(region_half_width)        \
-    X(min_peak_separation) X(min_peak_excess) X(max_pipe_offset) X(min_contrast) X(low_threshold_q8) \
+    X(min_peak_separation) X(min_peak_excess) X(max_pipe_offset) X(min_contrast) X(otsu_row_step)     \
+    X(low_threshold_q8)                                                                            \
     X(min_blob_area) X(max_stripe_thickness) X(centre_fringe) X(piece_jump) X(max_column_gap)        \
     X(min_pipe_offset) X(min_pipe_columns)
 
@@ -111,7 +112,7 @@ inline bool parse_settings(const std::string& text, stripe::ExtractionSettings& 
             ++found;
         }
     }
-    return found == 17 + 2;
+    return found == 18 + 2;
 }
 
 // The result as text: frame summary, each stripe's summary and every valid column.

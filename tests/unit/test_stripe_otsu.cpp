@@ -94,4 +94,9 @@ TEST_CASE("histogram_of_rows counts only the rows asked for", "[stripe][otsu]") 
     REQUIRE(h[2] == 3);
     REQUIRE(h[3] == 3);
     REQUIRE(h[4] == 0);
+    histogram_of_rows(view, RowRange{0, 3}, h, 2);  // rows 0 and 2
+    REQUIRE(h[1] == 3);
+    REQUIRE(h[2] == 0);
+    REQUIRE(h[3] == 3);
+    REQUIRE(h[4] == 0);
 }

@@ -40,6 +40,8 @@ TEST_CASE("out-of-range settings are refused with their field", "[stripe][settin
     refused([](auto& s) { s.max_pipe_offset = 0; }, "max_pipe_offset");
     refused([](auto& s) { s.min_contrast = 0; }, "min_contrast");
     refused([](auto& s) { s.low_threshold_q8 = 257; }, "low_threshold_q8");
+    refused([](auto& s) { s.otsu_row_step = 0; }, "otsu_row_step");
+    refused([](auto& s) { s.otsu_row_step = 5; }, "otsu_row_step");
     refused([](auto& s) { s.min_blob_area = 0; }, "min_blob_area");
     refused([](auto& s) { s.min_blob_area = 4097; }, "min_blob_area");
     refused([](auto& s) { s.max_stripe_thickness = 1; }, "max_stripe_thickness");

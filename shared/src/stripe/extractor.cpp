@@ -57,7 +57,7 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
     profile.region_top = region.rows.top;
     profile.region_bottom = region.rows.bottom;
 
-    histogram_of_rows(frame, region.rows, histogram_);
+    histogram_of_rows(frame, region.rows, histogram_, settings_.otsu_row_step);
     const OtsuResult otsu = otsu_threshold(histogram_);
     profile.threshold = otsu.threshold;
     profile.background = otsu.background_mean;

@@ -1,5 +1,7 @@
 #include "slv/stripe/otsu.hpp"
 
+#include <cstring>
+
 namespace slv::stripe {
 namespace {
 
@@ -40,12 +42,28 @@ std::uint8_t rounded_mean(std::uint64_t sum, std::uint64_t count) {
 
 }  // namespace
 
-void histogram_of_rows(const image::ImageView& image, RowRange rows, Histogram& histogram) {
+void histogram_of_rows(const image::ImageView& image, RowRange rows, Histogram& histogram, std::uint8_t row_step) {
     histogram.fill(0);
-    for (std::uint32_t v = rows.top; v <= rows.bottom; ++v) {
-        const std::uint8_t* row = image.row(static_cast<std::uint16_t>(v));
-        for (std::uint16_t u = 0; u < image.width; ++u) {
-            ++histogram[row[u]];
+    for (std::uint32_t v = rows.top; v <= rows.bottom; v += row_step) {
+        const std::uint8_t* p = image.row(static_cast<std::uint16_t>(v));
+        const std::uint8_t* const end = p + image.width;
+        // Eight pixels per two word loads: on the target the bin updates are the whole cost.
+        for (const std::uint8_t* const end8 = p + (image.width & ~7U); p != end8; p += 8) {
+            std::uint32_t a = 0;
+            std::uint32_t b = 0;
+            std::memcpy(&a, p, 4);
+            std::memcpy(&b, p + 4, 4);
+            ++histogram[a & 0xFFU];
+            ++histogram[(a >> 8) & 0xFFU];
+            ++histogram[(a >> 16) & 0xFFU];
+            ++histogram[a >> 24];
+            ++histogram[b & 0xFFU];
+            ++histogram[(b >> 8) & 0xFFU];
+            ++histogram[(b >> 16) & 0xFFU];
+            ++histogram[b >> 24];
+        }
+        for (; p != end; ++p) {
+            ++histogram[*p];
         }
     }
 }

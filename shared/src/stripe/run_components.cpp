@@ -1,6 +1,49 @@
 #include "slv/stripe/run_components.hpp"
 
+#include <cstring>
+
+#if defined(__ARM_FEATURE_SIMD32)
+#include <arm_acle.h>
+#endif
+
 namespace slv::stripe {
+namespace {
+
+// First column >= u whose pixel is > threshold (or width). Most of a stripe region is background:
+// skipping four pixels per test is what keeps the run search cheap.
+std::uint16_t next_above(const std::uint8_t* row, std::uint16_t u, std::uint16_t width, std::uint8_t threshold) {
+#if defined(__ARM_FEATURE_SIMD32)
+    const std::uint32_t limit = 0x01010101U * threshold;
+    for (; u + 4 <= width; u = static_cast<std::uint16_t>(u + 4)) {
+        std::uint32_t w = 0;
+        std::memcpy(&w, row + u, 4);
+        if (__uqsub8(w, limit) != 0) {  // some byte exceeds the threshold
+            break;
+        }
+    }
+#else
+    // Byte-wise "has a byte > t" on eight bytes (exact for t < 128): adding 127 - t sets a byte's
+    // top bit when the byte is > t, or'ing the byte in catches those already >= 128.
+    if (threshold < 128) {
+        const std::uint64_t ones = 0x0101010101010101ULL;
+        const std::uint64_t add = ones * (127U - threshold);
+        const std::uint64_t low7 = ones * 0x7FU;
+        for (; u + 8 <= width; u = static_cast<std::uint16_t>(u + 8)) {
+            std::uint64_t w = 0;
+            std::memcpy(&w, row + u, 8);
+            if ((((w & low7) + add) | w) & (ones * 0x80U)) {
+                break;
+            }
+        }
+    }
+#endif
+    while (u < width && row[u] <= threshold) {
+        ++u;
+    }
+    return u;
+}
+
+}  // namespace
 
 std::uint16_t RunComponents::find_root(std::uint16_t i) {
     while (root_[i] != i) {
@@ -32,12 +75,8 @@ bool RunComponents::label(const image::ImageView& image, RowRange rows, RunThres
     for (std::uint32_t v = rows.top; v <= rows.bottom; ++v) {
         const std::uint8_t* row = image.row(static_cast<std::uint16_t>(v));
         const std::uint16_t row_begin = run_count_;
-        std::uint16_t u = 0;
+        std::uint16_t u = next_above(row, 0, image.width, threshold);
         while (u < image.width) {
-            if (row[u] <= threshold) {
-                ++u;
-                continue;
-            }
             const std::uint16_t first = u;
             std::uint8_t brightest = 0;
             while (u < image.width && row[u] > threshold) {
@@ -51,6 +90,7 @@ bool RunComponents::label(const image::ImageView& image, RowRange rows, RunThres
             const std::uint16_t index = run_count_++;
             runs_[index] = PixelRun{static_cast<std::uint16_t>(v), first, static_cast<std::uint16_t>(u - 1), brightest};
             root_[index] = index;
+            u = next_above(row, u, image.width, threshold);
         }
         // 8-connectivity: runs of adjacent rows touch if their column spans, widened by one, overlap.
         // Both lists are sorted by column, so one merge pass finds every touching pair.

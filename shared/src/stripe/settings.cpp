@@ -42,6 +42,9 @@ SettingsCheck validate(const ExtractionSettings& s) {
     if (!in_range(s.min_contrast, 1, 255)) {
         return refuse("min_contrast", "must be 1..255 DN");
     }
+    if (!in_range(s.otsu_row_step, 1, 4)) {
+        return refuse("otsu_row_step", "must be 1..4 rows");
+    }
     if (s.low_threshold_q8 > 256) {
         return refuse("low_threshold_q8", "must be 0..256 (Q0.8 fraction of the way to Otsu's threshold)");
     }

@@ -11,8 +11,9 @@ namespace slv::stripe {
 
 using Histogram = std::array<std::uint32_t, 256>;
 
-// Histogram of rows [rows.top, rows.bottom] of the image. Counts <= 1280 x 1024 < 2^21.
-void histogram_of_rows(const image::ImageView& image, RowRange rows, Histogram& histogram);
+// Histogram of every `row_step`-th row of [rows.top, rows.bottom], from rows.top. Counts <= 1280 x
+// 1024 < 2^21.
+void histogram_of_rows(const image::ImageView& image, RowRange rows, Histogram& histogram, std::uint8_t row_step = 1);
 
 struct OtsuResult {
     std::uint8_t threshold = 0;        // foreground is gray > threshold
