@@ -13,7 +13,8 @@ if(NOT SLV_DEVICE_BUILD)
 
   # The shared-core tests on the host: the same sources as on the target.
   add_executable(slv_shared_tests ${SLV_UNIT_TEST_SOURCES})
-  target_compile_definitions(slv_shared_tests PRIVATE SLV_GOLDEN_DIR="${SLV_GOLDEN_DIR}")
+  target_compile_definitions(slv_shared_tests PRIVATE
+    SLV_GOLDEN_DIR="${SLV_GOLDEN_DIR}" SLV_REFERENCE_DIR="${SLV_REFERENCE_DIR}")
   target_link_libraries(slv_shared_tests PRIVATE slv_shared slv_catch_main)
   add_test(NAME shared_tests_host COMMAND slv_shared_tests)
 
@@ -22,12 +23,65 @@ if(NOT SLV_DEVICE_BUILD)
   file(GLOB SLV_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
   add_library(slv_test_support STATIC ${SLV_TEST_SUPPORT_SOURCES})
   target_include_directories(slv_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  target_link_libraries(slv_test_support PUBLIC slv_shared nlohmann_json::nlohmann_json PRIVATE slv_warnings)
+  target_link_libraries(slv_test_support PUBLIC slv_sdk slv_shared nlohmann_json::nlohmann_json PRIVATE slv_warnings)
 
   file(GLOB SLV_HOST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/host/*.cpp)
   add_executable(slv_host_tests ${SLV_HOST_TEST_SOURCES})
   target_compile_definitions(slv_host_tests PRIVATE
     SLV_REFERENCE_DIR="${SLV_REFERENCE_DIR}" SLV_GOLDEN_DIR="${SLV_GOLDEN_DIR}")
-  target_link_libraries(slv_host_tests PRIVATE slv_test_support slv_shared slv_catch_main slv_warnings)
+  target_link_libraries(slv_host_tests PRIVATE slv_test_support slv_sdk slv_shared slv_catch_main slv_warnings)
   add_test(NAME host_tests COMMAND slv_host_tests)
+
+  # Writes tests/golden/ (run by hand when the extraction's output is meant to change).
+  add_executable(slv_make_golden_vectors tools/make_golden_vectors.cpp)
+  target_link_libraries(slv_make_golden_vectors PRIVATE slv_test_support slv_sdk slv_shared)
+
+  # OpenCV restatement of the stripe extraction: cross-check reference and benchmark baseline.
+  add_subdirectory(opencv)
+  target_link_libraries(slv_host_tests PRIVATE slv_opencv_reference)
+  if(SLV_BUILD_BENCHMARKS)
+    add_subdirectory(benchmarks)
+  endif()
+endif()
+
+if(SLV_DEVICE_BUILD)
+  # The shared-core tests on the Cortex-M7, run under QEMU (semihosted: golden files are opened
+  # on the host through semihosting, so the same absolute SLV_GOLDEN_DIR works).
+  include(SlvQemu)
+
+  # Catch2 is the host's header; the target sees it through a directory that holds only a
+  # `catch2` link, so that no other host header can leak into a device build.
+  find_path(SLV_CATCH2_INCLUDE_DIR catch2/catch.hpp PATHS /usr/include NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH)
+  if(NOT SLV_CATCH2_INCLUDE_DIR)
+    message(FATAL_ERROR "catch2/catch.hpp not found (Debian package catch2)")
+  endif()
+  set(catch2_link_dir ${CMAKE_CURRENT_BINARY_DIR}/catch2-include)
+  file(MAKE_DIRECTORY ${catch2_link_dir})
+  file(CREATE_LINK ${SLV_CATCH2_INCLUDE_DIR}/catch2 ${catch2_link_dir}/catch2 SYMBOLIC)
+  add_library(slv_catch2_m7 INTERFACE)
+  target_include_directories(slv_catch2_m7 SYSTEM INTERFACE ${catch2_link_dir})
+  target_compile_definitions(slv_catch2_m7 INTERFACE CATCH_CONFIG_NO_POSIX_SIGNALS)
+
+  # Catch2's main in its own library: its object takes about 15 s to compile, once.
+  add_library(slv_catch_main_m7 STATIC catch_main.cpp)
+  target_link_libraries(slv_catch_main_m7 PUBLIC slv_catch2_m7)
+
+  add_executable(slv_shared_tests_m7 ${SLV_UNIT_TEST_SOURCES})
+  target_compile_definitions(slv_shared_tests_m7 PRIVATE
+    SLV_GOLDEN_DIR="${SLV_GOLDEN_DIR}" SLV_REFERENCE_DIR="${SLV_REFERENCE_DIR}")
+  target_link_libraries(slv_shared_tests_m7 PRIVATE slv_shared slv_catch_main_m7 slv_board_semihosted)
+  slv_add_m7_test(shared_tests_m7 slv_shared_tests_m7)
+
+  # Instructions per frame on the target (scripts/m7-instructions-per-frame.sh; a benchmark, not a test).
+  add_executable(slv_extract_instructions_m7 benchmarks/m7/extract_instructions.cpp)
+  target_compile_definitions(slv_extract_instructions_m7 PRIVATE SLV_REFERENCE_DIR="${SLV_REFERENCE_DIR}")
+  target_link_libraries(slv_extract_instructions_m7 PRIVATE slv_shared slv_board_semihosted)
+  set_target_properties(slv_extract_instructions_m7 PROPERTIES SUFFIX .elf)
+
+  # Instruction counting (scripts/count-instructions.sh) works on the smoke tests; skipped (77)
+  # while the QEMU plugin is not built (scripts/build-qemu-insn-plugin.sh).
+  add_test(NAME insn_count_smoke_m7
+           COMMAND bash ${SLV_EXPECT_RESULT} -s 0 -m "^instructions: [1-9][0-9]*$"
+                   -- bash ${PROJECT_SOURCE_DIR}/scripts/count-instructions.sh $<TARGET_FILE:slv_shared_tests_m7> [smoke])
+  set_tests_properties(insn_count_smoke_m7 PROPERTIES LABELS m7 SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()

@@ -1,7 +1,10 @@
 // slv-extract: runs the sensor's stripe extraction (the code the firmware runs) on frames and
 // prints what it found: both stripes, the pipe segments, eq. 5's boundary points, eq. 8's centroid
 // and eq. 7's check between consecutive frames.
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -28,7 +31,76 @@ struct Job {
     fs::path frame;
     fs::path calibration;
     double working_distance_mm = 0.0;
+    fs::path ground_truth;  // reference frames: the CSV of exact stripe centres
 };
+
+// Ground-truth stripe centres of a reference frame: per laser, per column, the rows of every
+// stripe piece crossing it (columns laser, piece, u, v, ...).
+using TruthRows = std::array<std::vector<std::vector<double>>, 2>;
+
+TruthRows read_truth(const fs::path& csv, int width) {
+    std::ifstream in(csv);
+    if (!in) {
+        throw std::runtime_error("cannot open " + csv.string());
+    }
+    TruthRows rows;
+    for (auto& r : rows) {
+        r.resize(static_cast<std::size_t>(width));
+    }
+    std::string line;
+    std::getline(in, line);  // header
+    int line_number = 1;
+    while (std::getline(in, line)) {
+        ++line_number;
+        int laser = 0;
+        int piece = 0;
+        double u = 0.0;
+        double v = 0.0;
+        if (std::sscanf(line.c_str(), "%d,%d,%lf,%lf", &laser, &piece, &u, &v) != 4 || laser < 1 || laser > 2) {
+            throw std::runtime_error(csv.string() + ":" + std::to_string(line_number) + ": not a ground-truth row");
+        }
+        const long column = std::lround(u);
+        if (column >= 0 && column < width) {
+            rows[static_cast<std::size_t>(laser - 1)][static_cast<std::size_t>(column)].push_back(v);
+        }
+    }
+    return rows;
+}
+
+// Columns found, columns more than 2 px from the truth, RMS error of the others.
+void print_score(const stripe::FrameResult& r, const TruthRows& truth) {
+    for (std::size_t laser = 0; laser < 2; ++laser) {
+        int visible = 0;
+        int found = 0;
+        int far = 0;
+        double sum2 = 0.0;
+        double worst = 0.0;
+        const auto& s = r.stripes[laser];
+        for (std::size_t u = 0; u < truth[laser].size(); ++u) {
+            if (truth[laser][u].empty()) {
+                continue;
+            }
+            ++visible;
+            if (s.column_class[u] == stripe::ColumnClass::None) {
+                continue;
+            }
+            ++found;
+            double error = 1e9;
+            for (const double v : truth[laser][u]) {
+                error = std::min(error, std::abs(v - s.centre_v_q8[u] / 256.0));
+            }
+            if (error > 2.0) {
+                ++far;
+            } else {
+                sum2 += error * error;
+                worst = std::max(worst, error);
+            }
+        }
+        std::printf("  score laser %zu: %d of %d columns found (%.2f %%), %d more than 2 px off, RMS %.3f px, worst %.3f px\n",
+                    laser + 1, found, visible, 100.0 * found / std::max(1, visible), far,
+                    std::sqrt(sum2 / std::max(1, found - far)), worst);
+    }
+}
 
 double px(std::int32_t q8) { return q8 / 256.0; }
 
@@ -53,8 +125,8 @@ std::vector<Job> reference_jobs(const fs::path& frames_dir) {
         }
         const auto doc = nlohmann::json::parse(in);
         const double height = doc.at("camera_pose").at("T_world_cam").at(2).at(3).get<double>();
-        jobs.push_back({folder / "frame_0000_clean.pgm", folder / "frame_0000.json", height});
-        jobs.push_back({folder / "frame_0000.pgm", folder / "frame_0000.json", height});
+        jobs.push_back({folder / "frame_0000_clean.pgm", folder / "frame_0000.json", height, folder / "frame_0000_gt.csv"});
+        jobs.push_back({folder / "frame_0000.pgm", folder / "frame_0000.json", height, folder / "frame_0000_gt.csv"});
     }
     return jobs;
 }
@@ -123,7 +195,7 @@ int main(int argc, char** argv) {
                 return 2;
             }
             for (const auto& f : frames) {
-                jobs.push_back({f, calibration, working_distance});
+                jobs.push_back({f, calibration, working_distance, {}});
             }
         }
         auto extractor = std::make_unique<stripe::StripeExtractor>();
@@ -150,6 +222,9 @@ int main(int argc, char** argv) {
             const stripe::FrameResult& r = extractor->extract(image.view());
             const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             print_result(r, ms);
+            if (!job.ground_truth.empty()) {
+                print_score(r, read_truth(job.ground_truth, image.width));
+            }
             if (r.status == stripe::FrameStatus::FeaturesFound) {
                 const auto verdict = check.check(r.boundary);
                 std::printf("  eq. 7 against the previous frame: %s (du %.2f, dv %.2f px)\n", describe(verdict.verdict),

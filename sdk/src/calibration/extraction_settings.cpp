@@ -81,7 +81,7 @@ std::optional<stripe::ExtractionSettings> derive_extraction_settings(const optic
     // peak, widened by h_t: enough for the stripe's thickness, a little roll and a pipe top a bit
     // beyond the peak row, so h_t grows only slowly with the offset.
     base.max_pipe_offset = static_cast<std::uint16_t>(std::ceil(1.25 * largest_offset) + 2.0);
-    base.region_half_width = static_cast<std::uint16_t>(std::clamp(std::ceil(0.2 * largest_offset) + 16.0, 24.0, 64.0));
+    base.region_half_width = static_cast<std::uint16_t>(std::clamp(std::ceil(0.1 * largest_offset) + 12.0, 24.0, 64.0));
     return base;
 }
 

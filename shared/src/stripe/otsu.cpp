@@ -43,7 +43,10 @@ std::uint8_t rounded_mean(std::uint64_t sum, std::uint64_t count) {
 }  // namespace
 
 void histogram_of_rows(const image::ImageView& image, RowRange rows, Histogram& histogram, std::uint8_t row_step) {
-    histogram.fill(0);
+    // Four interleaved partial histograms: a region is mostly a few background gray values, and
+    // with one table each increment waits for the previous store to the same bin (a store-to-load
+    // stall on the host). Partial counts < 2^21 each; the merged ones too.
+    std::array<std::uint32_t, 4 * 256> partial{};
     for (std::uint32_t v = rows.top; v <= rows.bottom; v += row_step) {
         const std::uint8_t* p = image.row(static_cast<std::uint16_t>(v));
         const std::uint8_t* const end = p + image.width;
@@ -53,18 +56,21 @@ void histogram_of_rows(const image::ImageView& image, RowRange rows, Histogram& 
             std::uint32_t b = 0;
             std::memcpy(&a, p, 4);
             std::memcpy(&b, p + 4, 4);
-            ++histogram[a & 0xFFU];
-            ++histogram[(a >> 8) & 0xFFU];
-            ++histogram[(a >> 16) & 0xFFU];
-            ++histogram[a >> 24];
-            ++histogram[b & 0xFFU];
-            ++histogram[(b >> 8) & 0xFFU];
-            ++histogram[(b >> 16) & 0xFFU];
-            ++histogram[b >> 24];
+            ++partial[a & 0xFFU];
+            ++partial[256U + ((a >> 8) & 0xFFU)];
+            ++partial[512U + ((a >> 16) & 0xFFU)];
+            ++partial[768U + (a >> 24)];
+            ++partial[b & 0xFFU];
+            ++partial[256U + ((b >> 8) & 0xFFU)];
+            ++partial[512U + ((b >> 16) & 0xFFU)];
+            ++partial[768U + (b >> 24)];
         }
         for (; p != end; ++p) {
-            ++histogram[*p];
+            ++partial[*p];
         }
+    }
+    for (std::size_t g = 0; g < 256; ++g) {
+        histogram[g] = partial[g] + partial[256 + g] + partial[512 + g] + partial[768 + g];
     }
 }
 

@@ -4,6 +4,8 @@
 
 #if defined(__ARM_FEATURE_SIMD32)
 #include <arm_acle.h>
+#elif defined(__SSE2__)
+#include <emmintrin.h>
 #endif
 
 namespace slv::stripe {
@@ -18,6 +20,16 @@ std::uint16_t next_above(const std::uint8_t* row, std::uint16_t u, std::uint16_t
         std::uint32_t w = 0;
         std::memcpy(&w, row + u, 4);
         if (__uqsub8(w, limit) != 0) {  // some byte exceeds the threshold
+            break;
+        }
+    }
+#elif defined(__SSE2__)
+    // x86: sixteen pixels per test; saturating subtract leaves a non-zero byte where gray > t.
+    const __m128i limit = _mm_set1_epi8(static_cast<char>(threshold));
+    const __m128i zero = _mm_setzero_si128();
+    for (; u + 16 <= width; u = static_cast<std::uint16_t>(u + 16)) {
+        const __m128i w = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + u));
+        if (_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_subs_epu8(w, limit), zero)) != 0xFFFF) {
             break;
         }
     }

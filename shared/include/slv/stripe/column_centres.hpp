@@ -31,9 +31,10 @@ struct ColumnCentres {
 
 // Scratch memory for column_centres, kept by the caller so nothing large lives on the stack.
 struct ColumnScratch {
-    std::array<std::uint32_t, image::kMaxWidth> best_area{};
+    // (component area << 8) | gray of the best pixel so far: one comparison orders by area, then
+    // brightness. Areas < 2^21, so keys < 2^29. 0 = no kept pixel in the column.
+    std::array<std::uint32_t, image::kMaxWidth> best_key{};
     std::array<std::uint16_t, image::kMaxWidth> best_row{};
-    std::array<std::uint8_t, image::kMaxWidth> best_value{};
 };
 
 // In each column, the cross-section is the vertical run of pixels > threshold around the

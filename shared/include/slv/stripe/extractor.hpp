@@ -4,6 +4,7 @@
 // gray-gravity centres of every column, the pipe segments, eq. 5's four boundary image points and
 // eq. 8's centroid. All memory is inside the object (about 150 KiB): make it static on the device.
 #include <array>
+#include <bit>
 #include <cstdint>
 
 #include "slv/image/image_view.hpp"
@@ -37,7 +38,9 @@ private:
                         StripeProfile& profile);
     void summarise();
 
-    ExtractionSettings settings_{};
+    // All-zero bytes until configure(): every member of the object is then zero-initialised, so a
+    // static extractor lives in .bss instead of taking its size in flash as an initialised copy.
+    ExtractionSettings settings_ = std::bit_cast<ExtractionSettings>(std::array<std::uint8_t, sizeof(ExtractionSettings)>{});
     bool configured_ = false;
     std::array<std::uint32_t, image::kMaxHeight> row_sums_{};
     std::array<std::int32_t, image::kMaxHeight> second_difference_{};

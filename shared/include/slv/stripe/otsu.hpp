@@ -1,6 +1,8 @@
 #pragma once
-// Otsu's threshold from an integer histogram, in exact integer arithmetic (same choice as
-// cv::threshold(..., THRESH_OTSU): the first threshold of largest between-class variance).
+// Otsu's threshold from an integer histogram, in exact integer arithmetic: the first threshold of
+// largest between-class variance. That is cv::threshold(..., THRESH_OTSU)'s choice except on exact
+// ties between different thresholds (symmetric histograms), which OpenCV's double arithmetic
+// breaks arbitrarily; the tests check that OpenCV's answer is then one of the tied maximisers.
 #include <array>
 #include <cstdint>
 

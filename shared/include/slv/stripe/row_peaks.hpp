@@ -21,7 +21,8 @@ struct StripeRoi {
 [[nodiscard]] StripeRoi find_stripe_roi(const std::uint32_t* sums, std::uint16_t height, std::uint16_t half_width);
 
 // Eq. 3: T(i) = sum_{k=-n..n} s(i+k) - (2n+1) s(i), for the rows of `rows` whose window lies in the
-// image; other rows get T = 0. t is indexed by row. |T| <= (2n+1) * 326400 < 2^25 for n <= 32.
+// image; the rows of `rows` whose window does not fit get T = 0; rows outside `rows` are not
+// written. t is indexed by row. |T| <= (2n+1) * 326400 < 2^25 for n <= 32.
 void second_difference(const std::uint32_t* sums, std::uint16_t height, RowRange rows, std::uint8_t n,
                        std::int32_t* t);
 

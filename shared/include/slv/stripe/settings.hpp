@@ -44,7 +44,7 @@ struct ExtractionSettings {
     std::uint8_t min_contrast = 16;       // DN: Otsu's two class means must differ by this, 1..255
     // Otsu's histogram takes every k-th row of the region: a stripe is several rows thick, so both
     // classes are still sampled, and on the device the histogram is the costliest step. 1..4.
-    std::uint8_t otsu_row_step = 2;
+    std::uint8_t otsu_row_step = 3;
     // Low threshold of the hysteresis, as a fraction of the way from the background mean up to
     // Otsu's threshold: Q0.8, 0..256 (256 = Otsu's threshold alone).
     std::uint16_t low_threshold_q8 = 128;

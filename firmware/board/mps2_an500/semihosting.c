@@ -1,0 +1,32 @@
+// The two semihosting calls the board code needs by itself (no C library): exit and write.
+// QEMU implements them with -semihosting-config enable=on; a debugger implements them on a board.
+#include <stdint.h>
+
+#include "board.h"
+
+enum {
+    kSysWrite0 = 0x04,
+    kSysExit = 0x18,
+    kSysExitExtended = 0x20,
+    kAdpStoppedApplicationExit = 0x20026,
+    kAdpStoppedRunTimeErrorUnknown = 0x20023,
+};
+
+static uintptr_t semihost(uintptr_t op, uintptr_t arg) {
+    register uintptr_t r0 __asm("r0") = op;
+    register uintptr_t r1 __asm("r1") = arg;
+    __asm volatile("bkpt 0xAB" : "+r"(r0) : "r"(r1) : "memory");
+    return r0;
+}
+
+void slv_board_puts(const char* text) { semihost(kSysWrite0, (uintptr_t)text); }
+
+void slv_board_exit(int status) {
+    // SYS_EXIT_EXTENDED carries the status itself; plain SYS_EXIT on A32/T32 only tells
+    // success (0) from failure (1), used if the host lacks the extension.
+    const uint32_t block[2] = {kAdpStoppedApplicationExit, (uint32_t)status};
+    semihost(kSysExitExtended, (uintptr_t)block);
+    semihost(kSysExit, status == 0 ? kAdpStoppedApplicationExit : kAdpStoppedRunTimeErrorUnknown);
+    for (;;) {
+    }
+}

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Instructions per frame of the stripe extraction on the Cortex-M7 build, counted under QEMU with
+# the insn TCG plugin: (count with 3 repetitions - count with 1) / 2, so loading the frame through
+# semihosting is not counted. Prints one line per golden case and mode.
+# usage: scripts/m7-instructions-per-frame.sh [mode...]   (modes: extract floor rows histogram runs)
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+elf=${SLV_M7_BUILD:-$root/build/m7}/tests/slv_extract_instructions_m7.elf
+[ -f "$elf" ] || { echo "no $elf: build the m7 preset first" >&2; exit 2; }
+modes=("$@")
+[ ${#modes[@]} -gt 0 ] || modes=(extract floor)
+count() { bash "$root/scripts/count-instructions.sh" "$elf" "$@" | sed -n 's/^instructions: //p'; }
+printf "%-48s %-10s %12s\n" case mode instructions/frame
+for case in reference_pb_straight_pipe_parallel_noisy reference_a_flat_seabed_450_noisy reference_d_plate_700_noisy \
+            straight_pipe_noisy yawed_pipe_rolled no_pipe_snow; do
+  for mode in "${modes[@]}"; do
+    one=$(count "$root/tests/golden/$case.expected" 1 "$mode")
+    three=$(count "$root/tests/golden/$case.expected" 3 "$mode")
+    printf "%-48s %-10s %12d\n" "$case" "$mode" $(( (three - one) / 2 ))
+  done
+done

@@ -1,0 +1,87 @@
+// Runs the stripe extraction (or the memory-read floor) on one golden-vector frame a given number
+// of times, on the Cortex-M7 under QEMU. scripts/m7-instructions-per-frame.sh counts the
+// instructions of two runs with different repetition counts: their difference over the extra
+// repetitions is the cost of one frame, without the set-up (loading the file through semihosting).
+// usage: slv_extract_instructions_m7.elf <case.expected> <repetitions> [extract|floor|rows|histogram|runs]
+// rows, histogram and runs repeat one stage alone (on the regions of a first extraction).
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "../../unit/golden_io.hpp"
+#include "slv/stripe/row_sums.hpp"
+
+namespace {
+
+slv::stripe::StripeExtractor extractor;  // static: about 150 KiB
+
+// The floor: read every byte of the frame once and add it up.
+[[gnu::noinline]] std::uint32_t sum_all_bytes(const std::uint8_t* p, std::size_t n) {
+    std::uint32_t sum = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        sum += p[i];
+    }
+    return sum;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 3) {
+        std::printf("usage: %s <case.expected> <repetitions> [extract|floor]\n", argv[0]);
+        return 2;
+    }
+    const std::string expected_path = argv[1];
+    const int repetitions = std::atoi(argv[2]);
+    const std::string mode = argc > 3 ? argv[3] : "extract";
+    std::string expected;
+    slv::stripe::ExtractionSettings settings;
+    if (!slv::test::golden::read_text(expected_path, expected) || !slv::test::golden::parse_settings(expected, settings)) {
+        std::printf("cannot read settings from %s\n", expected_path.c_str());
+        return 1;
+    }
+    const std::size_t at = expected.find("\nframe ");
+    const std::string ref = expected.substr(at + 7, expected.find('\n', at + 1) - at - 7);
+    const std::string dir = expected_path.substr(0, expected_path.rfind('/'));
+    const std::string frame_path =
+        ref.rfind("golden:", 0) == 0 ? dir + "/" + ref.substr(7) : std::string(SLV_REFERENCE_DIR) + "/" + ref.substr(10);
+    slv::test::golden::Frame frame;
+    if (!slv::test::golden::read_pgm(frame_path, frame) || !extractor.configure(settings).ok) {
+        std::printf("cannot read %s or configure\n", frame_path.c_str());
+        return 1;
+    }
+    const auto view = frame.view();
+    const slv::stripe::FrameResult first = extractor.extract(view);  // the regions for the stage modes
+    static std::uint32_t sums[slv::image::kMaxHeight];
+    static slv::stripe::Histogram histogram;
+    static slv::stripe::RunComponents components;
+    std::uint32_t checksum = 0;
+    for (int i = 0; i < repetitions; ++i) {
+        if (mode == "floor") {
+            checksum += sum_all_bytes(frame.pixels.data(), frame.pixels.size());
+        } else if (mode == "rows") {
+            slv::stripe::sum_rows(view, sums);
+            checksum += sums[0];
+        } else if (mode == "histogram" || mode == "runs") {
+            for (const auto& s : first.stripes) {
+                if (s.status == slv::stripe::StripeStatus::NotFound) {
+                    continue;
+                }
+                const slv::stripe::RowRange rows{s.region_top, s.region_bottom};
+                if (mode == "histogram") {
+                    slv::stripe::histogram_of_rows(view, rows, histogram, settings.otsu_row_step);
+                    checksum += histogram[s.threshold];
+                } else {
+                    components.label(view, rows, slv::stripe::RunThresholds{s.threshold, s.threshold});
+                    checksum += components.run_count();
+                }
+            }
+        } else {
+            checksum += static_cast<std::uint32_t>(extractor.extract(view).status);
+        }
+    }
+    std::printf("%s x%d: %s (checksum %lu)\n", mode.c_str(), repetitions, slv::stripe::describe(first.status),
+                static_cast<unsigned long>(checksum));
+    return 0;
+}
