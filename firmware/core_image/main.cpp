@@ -17,14 +17,12 @@ slv::stripe::StripeExtractor extractor;
 int main() {
     const slv::image::ImageView view{&slv_frame_buffer[0][0], slv::image::kMaxWidth, slv::image::kMaxHeight,
                                      slv::image::kMaxWidth};
-#if SLV_HAVE_EXTRACTOR
-    auto check = extractor.configure(slv::stripe::ExtractionSettings{});
-    if (!check.ok) {
+    if (!extractor.configure(slv::stripe::ExtractionSettings{}).ok) {
         return 2;  // the default settings must be valid
     }
     const auto& result = extractor.extract(view);
-    // Keep the result alive: the packet encoder that will send it does not exist yet.
+    // Keep the result alive: the packet encoder that will send it comes with the firmware issue.
     __asm__ volatile("" : : "r"(&result) : "memory");
-#endif
-    return view.is_valid() ? 0 : 1;
+    // Under QEMU the buffer is all zero: no stripe is the only right answer.
+    return result.status == slv::stripe::FrameStatus::NoStripe ? 0 : 1;
 }
