@@ -6,3 +6,5 @@ file(GLOB_RECURSE SLV_SDK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(slv_sdk STATIC ${SLV_SDK_SOURCES})
 target_include_directories(slv_sdk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(slv_sdk PUBLIC slv_shared Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE slv_warnings)
+# Recordings name the software that wrote them.
+target_compile_definitions(slv_sdk PRIVATE SLV_VERSION="${PROJECT_VERSION}")

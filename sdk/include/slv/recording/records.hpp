@@ -1,0 +1,92 @@
+#pragma once
+// The payloads of the record types (docs/recording.md) and their encoding. Timestamps are int64
+// microseconds on the recording's one clock (kClock*).
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "slv/calibration/calibration_file.hpp"
+#include "slv/recording/record_format.hpp"
+
+namespace slv::recording {
+
+// Every timestamp: microseconds since the Unix epoch (1970-01-01T00:00:00Z), UTC.
+// A live recording stamps with the host's realtime clock; the simulator starts its clock at
+// kSimulatorEpochUs so that the same seed gives the same bytes.
+inline constexpr std::int64_t kSimulatorEpochUs = 1'767'225'600'000'000;  // 2026-01-01T00:00:00Z
+inline constexpr const char* kClockHostRealtime = "host realtime clock (CLOCK_REALTIME)";
+inline constexpr const char* kClockSimulated = "simulated: starts at 2026-01-01T00:00:00Z";
+
+struct RecordingMetadata {
+    calibration::SensorCalibration calibration = calibration::default_calibration();
+    std::string software_version;  // filled by the writer when empty
+    std::string creator;           // the program that wrote the file
+    std::string clock_source = kClockHostRealtime;
+    nlohmann::json scene = nlohmann::json::object();  // free form (simulator scene, site notes)
+};
+
+inline constexpr std::uint32_t kNoFrameIndex = 0xFFFFFFFFu;
+inline constexpr std::uint16_t kPixelFormatMono8 = 1;
+inline constexpr std::size_t kFramePayloadHeaderSize = 16;
+
+struct FrameRecord {
+    std::int64_t exposure_start_us = 0;
+    std::uint32_t exposure_duration_us = 0;
+    std::uint32_t frame_index = kNoFrameIndex;  // kNoFrameIndex: not numbered
+    std::uint16_t width = 0;
+    std::uint16_t height = 0;
+    std::vector<std::uint8_t> pixels;  // row major, no padding: width * height bytes
+};
+
+struct DvlLineRecord {
+    std::int64_t receive_time_us = 0;
+    std::string line;  // exactly as received, line terminator included if it was received
+};
+
+struct GroundTruthRecord {
+    std::int64_t timestamp_us = 0;  // the frame's exposure start
+    std::uint32_t frame_index = kNoFrameIndex;
+    nlohmann::json truth;
+};
+
+struct EndSummary {
+    std::uint64_t record_count = 0;  // records before the End record, of every type
+    std::uint64_t frame_count = 0;
+    std::uint64_t dvl_line_count = 0;
+    std::uint64_t ground_truth_count = 0;
+    std::uint64_t end_offset = 0;  // file offset of the End record
+};
+
+// A record as read: its type is a plain number, since a newer writer may use types this build
+// does not know.
+struct Record {
+    std::uint16_t type = 0;
+    std::uint16_t flags = 0;
+    std::int64_t timestamp_us = 0;
+    std::uint64_t offset = 0;  // of its header in the file
+    std::vector<std::uint8_t> payload;
+
+    [[nodiscard]] bool is(RecordType t) const { return type == static_cast<std::uint16_t>(t); }
+};
+
+// Encoding (writer side). The frame's pixels are written by the writer without a copy.
+[[nodiscard]] std::vector<std::uint8_t> encode_frame_header(const FrameRecord& frame);
+[[nodiscard]] std::vector<std::uint8_t> encode_metadata(const RecordingMetadata& metadata, FileKind kind);
+[[nodiscard]] std::vector<std::uint8_t> encode_ground_truth(std::uint32_t frame_index, const nlohmann::json& truth);
+[[nodiscard]] std::vector<std::uint8_t> encode_end(const EndSummary& end);
+
+// Decoding. A record of the wrong type or a malformed payload throws std::runtime_error naming the
+// record's offset (its CRC was good, so that is a writer's bug, not damage).
+[[nodiscard]] FrameRecord decode_frame(const Record& record);
+[[nodiscard]] DvlLineRecord decode_dvl_line(const Record& record);
+[[nodiscard]] GroundTruthRecord decode_ground_truth(const Record& record);
+[[nodiscard]] RecordingMetadata decode_metadata(const Record& record);
+[[nodiscard]] nlohmann::json decode_metadata_json(const Record& record);
+[[nodiscard]] EndSummary decode_end(const Record& record);
+
+}  // namespace slv::recording

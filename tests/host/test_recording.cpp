@@ -1,0 +1,382 @@
+// Recordings (sdk recording/, docs/recording.md): round trip of every record type, the ground-truth
+// sidecar, and damage: cuts at every byte, a flipped byte anywhere, garbage, unknown types, absurd
+// lengths. The reader must never crash, and must lose no more than the damaged record.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "slv/recording/crc32.hpp"
+#include "slv/recording/recording_reader.hpp"
+#include "slv/recording/recording_writer.hpp"
+#include "temp_dir.hpp"
+
+using namespace slv::recording;
+
+namespace {
+
+using Bytes = std::vector<std::uint8_t>;
+
+const std::filesystem::path kDvlLines = std::filesystem::path(SLV_REFERENCE_DIR) / "vectors" / "dvl-a50.txt";
+
+// The device lines of the DVL vector file (comments and blank lines dropped), each with the LF the
+// device sends.
+std::vector<std::string> real_dvl_lines() {
+    std::ifstream in(kDvlLines);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        lines.push_back(line + "\n");
+    }
+    return lines;
+}
+
+Bytes read_bytes(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return Bytes(std::istreambuf_iterator<char>(in), {});
+}
+
+void write_bytes(const std::filesystem::path& path, const Bytes& bytes) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+}
+
+// Deterministic pixels (a small LCG), so that frames differ and contain every byte value.
+Bytes pixels(std::size_t count, std::uint32_t seed) {
+    Bytes out(count);
+    for (auto& p : out) {
+        seed = seed * 1664525u + 1013904223u;
+        p = static_cast<std::uint8_t>(seed >> 24);
+    }
+    return out;
+}
+
+constexpr std::int64_t t0 = kSimulatorEpochUs;
+
+// A small recording: metadata, 3 frames of 16 x 8, the DVL lines interleaved, an End.
+void write_small_recording(const std::filesystem::path& path) {
+    RecordingWriter writer(path);
+    RecordingMetadata meta;
+    meta.creator = "test_recording";
+    meta.clock_source = kClockSimulated;
+    meta.scene = {{"preset", "straight-pipe"}, {"seed", 42}};
+    writer.write_metadata(t0, meta);
+    const auto lines = real_dvl_lines();
+    std::size_t next_line = 0;
+    for (std::uint32_t i = 0; i < 3; ++i) {
+        const std::int64_t start = t0 + 1000 + 50'000 * std::int64_t{i};
+        writer.write_frame(start, 1000, i, 16, 8, pixels(16 * 8, i + 1));
+        for (int k = 0; k < 2 && next_line < lines.size(); ++k, ++next_line) {
+            writer.write_dvl_line(start + 10'000 + 4'000 * k, lines[next_line]);
+        }
+    }
+    writer.finish();
+}
+
+// The records of a file, as (offset, type, payload) for comparisons.
+struct Seen {
+    std::uint64_t offset;
+    std::uint16_t type;
+    Bytes payload;
+    bool operator==(const Seen&) const = default;
+};
+
+std::vector<Seen> seen(const std::vector<Record>& records) {
+    std::vector<Seen> out;
+    for (const Record& r : records) out.push_back({r.offset, r.type, r.payload});
+    return out;
+}
+
+std::uint64_t record_end(const Record& r) { return r.offset + kRecordHeaderSize + r.payload.size() + kRecordTrailerSize; }
+
+}  // namespace
+
+TEST_CASE("CRC-32 is the IEEE one", "[recording]") {
+    const std::string check = "123456789";
+    CHECK(crc32({reinterpret_cast<const std::uint8_t*>(check.data()), check.size()}) == 0xCBF43926u);
+    CHECK(crc32({}) == 0u);
+}
+
+TEST_CASE("A recording round-trips metadata, frames and DVL lines verbatim", "[recording]") {
+    slv::test::TempDir dir("slv_recording");
+    const auto path = dir / "small.slvrec";
+    write_small_recording(path);
+
+    RecordingReader reader(path);
+    CHECK(reader.has_file_header());
+    CHECK(reader.kind() == FileKind::Recording);
+    CHECK(reader.format_version() == 1);
+    std::vector<Record> records;
+    while (auto r = reader.next()) records.push_back(std::move(*r));
+    CHECK(reader.damage().empty());
+    CHECK(reader.complete());
+    REQUIRE(reader.end().has_value());
+    CHECK(reader.end()->frame_count == 3);
+
+    REQUIRE(records.size() >= 5);
+    REQUIRE(records.front().is(RecordType::Metadata));
+    const RecordingMetadata meta = decode_metadata(records.front());
+    CHECK(meta.creator == "test_recording");
+    CHECK(meta.clock_source == kClockSimulated);
+    CHECK(meta.software_version == "0.1.0");
+    CHECK(meta.scene.at("preset") == "straight-pipe");
+    CHECK(slv::calibration::same_calibration(meta.calibration, slv::calibration::default_calibration()));
+    CHECK(decode_metadata_json(records.front()).at("clock").at("unit") == "microseconds");
+
+    const auto lines = real_dvl_lines();
+    REQUIRE(lines.size() >= 6);
+    std::vector<FrameRecord> frames;
+    std::vector<DvlLineRecord> dvl;
+    for (const Record& r : records) {
+        if (r.is(RecordType::Frame)) frames.push_back(decode_frame(r));
+        if (r.is(RecordType::DvlLine)) dvl.push_back(decode_dvl_line(r));
+    }
+    REQUIRE(frames.size() == 3);
+    for (std::uint32_t i = 0; i < 3; ++i) {
+        CHECK(frames[i].frame_index == i);
+        CHECK(frames[i].exposure_start_us == t0 + 1000 + 50'000 * std::int64_t{i});
+        CHECK(frames[i].exposure_duration_us == 1000);
+        CHECK(frames[i].width == 16);
+        CHECK(frames[i].height == 8);
+        CHECK(frames[i].pixels == pixels(16 * 8, i + 1));
+    }
+    REQUIRE(dvl.size() == 6);
+    for (std::size_t k = 0; k < dvl.size(); ++k) CHECK(dvl[k].line == lines[k]);
+    CHECK(dvl[1].receive_time_us == t0 + 1000 + 14'000);
+    CHECK(records.back().is(RecordType::End));
+}
+
+TEST_CASE("A full-size frame round-trips", "[recording]") {
+    slv::test::TempDir dir("slv_recording");
+    const auto path = dir / "big.slvrec";
+    const Bytes image = pixels(1280 * 1024, 7);
+    {
+        RecordingWriter writer(path);
+        writer.write_frame(t0, 800, kNoFrameIndex, 1280, 1024, image);
+    }  // the destructor finishes the file
+    const ReadResult result = read_all_records(path);
+    CHECK(result.complete);
+    REQUIRE(result.records.size() == 2);
+    const FrameRecord frame = decode_frame(result.records[0]);
+    CHECK(frame.frame_index == kNoFrameIndex);
+    CHECK(frame.pixels == image);
+}
+
+TEST_CASE("Ground truth travels in a sidecar of the same framing", "[recording]") {
+    slv::test::TempDir dir("slv_recording");
+    const auto path = dir / "small.slvgt";
+    {
+        RecordingWriter writer(path, FileKind::GroundTruth);
+        RecordingMetadata meta;
+        meta.creator = "test_recording";
+        meta.scene = {{"recording", "small.slvrec"}};
+        writer.write_metadata(t0, meta);
+        for (std::uint32_t i = 0; i < 3; ++i) {
+            writer.write_ground_truth(t0 + 1000 + 50'000 * std::int64_t{i}, i,
+                                      {{"lateral_mm", 1.5 * i}, {"points", {{1.0, 2.0, 450.25}}}});
+        }
+        writer.finish();
+    }
+    RecordingReader reader(path);
+    CHECK(reader.kind() == FileKind::GroundTruth);
+    std::vector<GroundTruthRecord> truths;
+    while (auto r = reader.next()) {
+        if (r->is(RecordType::Metadata)) CHECK(decode_metadata_json(*r).at("content") == "ground truth");
+        if (r->is(RecordType::GroundTruth)) truths.push_back(decode_ground_truth(*r));
+    }
+    CHECK(reader.complete());
+    REQUIRE(truths.size() == 3);
+    CHECK(truths[2].frame_index == 2);
+    CHECK(truths[2].timestamp_us == t0 + 101'000);
+    CHECK(truths[2].truth.at("lateral_mm") == 3.0);
+    CHECK(truths[1].truth.at("points")[0][2] == 450.25);
+    REQUIRE(reader.end().has_value());
+    CHECK(reader.end()->ground_truth_count == 3);
+}
+
+TEST_CASE("A recording cut at any byte yields every record before the cut", "[recording]") {
+    slv::test::TempDir dir("slv_recording");
+    write_small_recording(dir / "full.slvrec");
+    const Bytes full = read_bytes(dir / "full.slvrec");
+    const std::vector<Record> all = read_all_records(dir / "full.slvrec").records;
+    REQUIRE(all.size() == 11);
+
+    for (std::size_t cut = 0; cut < full.size(); ++cut) {
+        INFO("cut at " << cut);
+        const auto path = dir / "cut.slvrec";
+        write_bytes(path, Bytes(full.begin(), full.begin() + static_cast<std::ptrdiff_t>(cut)));
+        ReadResult result;
+        REQUIRE_NOTHROW(result = read_all_records(path));
+        std::vector<Record> expected;
+        for (const Record& r : all)
+            if (record_end(r) <= cut) expected.push_back(r);
+        CHECK(seen(result.records) == seen(expected));
+        CHECK_FALSE(result.complete);
+        const bool at_boundary = cut == 0 || cut == kFileHeaderSize ||
+                                 std::any_of(all.begin(), all.end(), [&](const Record& r) { return record_end(r) == cut; });
+        CHECK(result.damage.empty() == at_boundary);
+    }
+}
+
+TEST_CASE("A flipped byte anywhere loses at most the record that holds it", "[recording]") {
+    slv::test::TempDir dir("slv_recording");
+    write_small_recording(dir / "full.slvrec");
+    const Bytes full = read_bytes(dir / "full.slvrec");
+    const std::vector<Record> all = read_all_records(dir / "full.slvrec").records;
+
+    for (std::size_t at = 0; at < full.size(); ++at) {
+        INFO("flipped byte " << at);
+        Bytes damaged = full;
+        damaged[at] ^= 0x5A;
+        const auto path = dir / "flip.slvrec";
+        write_bytes(path, damaged);
+        ReadResult result;
+        REQUIRE_NOTHROW(result = read_all_records(path));
+        std::vector<Record> expected;
+        for (const Record& r : all)
+            if (at < r.offset || at >= record_end(r)) expected.push_back(r);
+        CHECK(seen(result.records) == seen(expected));
+        CHECK(result.damage.size() == 1);
+        CHECK_FALSE(result.complete);
+        if (at >= kFileHeaderSize && !result.damage.empty()) {
+            // Reported where the damaged record starts.
+            const auto hit = std::find_if(all.begin(), all.end(), [&](const Record& r) { return at < record_end(r); });
+            CHECK(result.damage[0].offset == hit->offset);
+        }
+    }
+}
+
+TEST_CASE("Garbage before and after a recording is skipped and reported", "[recording]") {
+    slv::test::TempDir dir("slv_recording");
+    write_small_recording(dir / "full.slvrec");
+    const Bytes full = read_bytes(dir / "full.slvrec");
+    const std::vector<Record> all = read_all_records(dir / "full.slvrec").records;
+
+    // Garbage with sync words in it, so that the scan has false starts to reject.
+    Bytes garbage = pixels(3000, 99);
+    for (std::size_t i = 0; i + 4 < garbage.size(); i += 97) {
+        std::copy(kRecordSync.begin(), kRecordSync.end(), garbage.begin() + static_cast<std::ptrdiff_t>(i));
+    }
+    Bytes damaged = garbage;
+    damaged.insert(damaged.end(), full.begin(), full.end());
+    damaged.insert(damaged.end(), garbage.begin(), garbage.end());
+    write_bytes(dir / "wrapped.slvrec", damaged);
+
+    const ReadResult result = read_all_records(dir / "wrapped.slvrec");
+    REQUIRE(result.records.size() == all.size());
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        CHECK(result.records[i].offset == all[i].offset + garbage.size());
+        CHECK(result.records[i].payload == all[i].payload);
+    }
+    REQUIRE(result.damage.size() == 2);
+    CHECK(result.damage[0].kind == DamageKind::MissingFileHeader);
+    CHECK(result.damage[0].offset == 0);
+    CHECK(result.damage[0].bytes_skipped == garbage.size() + kFileHeaderSize);
+    CHECK(result.damage[1].offset == garbage.size() + full.size());
+    CHECK(result.damage[1].bytes_skipped == garbage.size());
+    CHECK(result.end.has_value());
+    CHECK_FALSE(result.complete);
+}
+
+TEST_CASE("Records of unknown types are passed over by readers that do not know them", "[recording]") {
+    slv::test::TempDir dir("slv_recording");
+    const auto path = dir / "future.slvrec";
+    {
+        RecordingWriter writer(path);
+        writer.write_dvl_line(t0, "{\"type\": \"velocity\"}\n");
+        const Bytes packet = pixels(40, 3);
+        writer.write_record(200, t0 + 5, {packet}, 0x0001);
+        writer.write_dvl_line(t0 + 10, "wrz,0.120\n");
+        writer.finish();
+    }
+    const ReadResult result = read_all_records(path);
+    CHECK(result.complete);
+    REQUIRE(result.records.size() == 4);
+    CHECK(result.records[1].type == 200);
+    CHECK(result.records[1].flags == 1);
+    CHECK(result.records[1].payload == pixels(40, 3));
+    CHECK(decode_dvl_line(result.records[2]).line == "wrz,0.120\n");
+}
+
+TEST_CASE("A corrupted length never makes the reader allocate beyond the limit", "[recording]") {
+    slv::test::TempDir dir("slv_recording");
+    write_small_recording(dir / "full.slvrec");
+    const Bytes full = read_bytes(dir / "full.slvrec");
+    const std::vector<Record> all = read_all_records(dir / "full.slvrec").records;
+
+    // A header with a valid header CRC but a 4 GiB length, inserted before the second record.
+    const auto huge = encode_record_header({static_cast<std::uint16_t>(RecordType::Frame), 0, 0xFFFFFFF0u, t0});
+    // One within the limit (60 MiB) but far beyond the end of the file.
+    const auto long_one = encode_record_header({static_cast<std::uint16_t>(RecordType::Frame), 0, 60u << 20, t0});
+    Bytes damaged(full.begin(), full.begin() + static_cast<std::ptrdiff_t>(all[1].offset));
+    damaged.insert(damaged.end(), huge.begin(), huge.end());
+    damaged.insert(damaged.end(), long_one.begin(), long_one.end());
+    damaged.insert(damaged.end(), full.begin() + static_cast<std::ptrdiff_t>(all[1].offset), full.end());
+    write_bytes(dir / "huge.slvrec", damaged);
+
+    const ReadResult result = read_all_records(dir / "huge.slvrec");
+    CHECK(result.records.size() == all.size());
+    REQUIRE(result.damage.size() == 2);
+    CHECK(result.damage[0].kind == DamageKind::LengthTooLarge);
+    CHECK(result.damage[0].offset == all[1].offset);
+    CHECK(result.damage[1].kind == DamageKind::TruncatedRecord);
+    CHECK(result.damage[1].offset == all[1].offset + kRecordHeaderSize);
+    CHECK_FALSE(result.complete);
+    CHECK_FALSE(result.damage[0].describe().empty());
+}
+
+TEST_CASE("A newer format version is refused, an empty file is damage", "[recording]") {
+    slv::test::TempDir dir("slv_recording");
+    write_small_recording(dir / "full.slvrec");
+    Bytes bytes = read_bytes(dir / "full.slvrec");
+    bytes[8] = 2;  // format version, little endian; the header's CRC made to match
+    const std::uint32_t crc = crc32(std::span<const std::uint8_t>(bytes).first(12));
+    for (int i = 0; i < 4; ++i) bytes[12 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(crc >> (8 * i));
+    write_bytes(dir / "v2.slvrec", bytes);
+    CHECK_THROWS_WITH(RecordingReader(dir / "v2.slvrec"), Catch::Contains("this build reads version 1"));
+
+    write_bytes(dir / "empty.slvrec", {});
+    const ReadResult empty = read_all_records(dir / "empty.slvrec");
+    CHECK(empty.records.empty());
+    CHECK_FALSE(empty.complete);
+    CHECK_THROWS_WITH(RecordingReader(dir / "absent.slvrec"), Catch::Contains("cannot open"));
+}
+
+TEST_CASE("The writer refuses a frame whose pixels do not match its size", "[recording]") {
+    slv::test::TempDir dir("slv_recording");
+    RecordingWriter writer(dir / "w.slvrec");
+    CHECK_THROWS(writer.write_frame(t0, 1000, 0, 16, 8, pixels(10, 1)));
+    writer.finish();
+    CHECK_THROWS(writer.write_dvl_line(t0, "late\n"));
+}
+
+TEST_CASE("A damaged full-size frame is lost alone, the records after it are read", "[recording]") {
+    slv::test::TempDir dir("slv_recording");
+    const auto path = dir / "frames.slvrec";
+    {
+        RecordingWriter writer(path);
+        for (std::uint32_t i = 0; i < 3; ++i) {
+            writer.write_frame(t0 + 50'000 * std::int64_t{i}, 1000, i, 1280, 1024, pixels(1280 * 1024, i));
+        }
+        writer.write_dvl_line(t0 + 120'000, "wrp,49056.809,0.41,0.15,1.23,0.4,53.9,13.0,19.3,0*de\r\n");
+        writer.finish();
+    }
+    Bytes bytes = read_bytes(path);
+    const std::size_t record_size = kRecordHeaderSize + kFramePayloadHeaderSize + 1280 * 1024 + kRecordTrailerSize;
+    bytes[kFileHeaderSize + record_size + 700'000] ^= 0x01;  // a pixel of frame 1
+    write_bytes(path, bytes);
+    const ReadResult result = read_all_records(path);
+    REQUIRE(result.records.size() == 4);
+    CHECK(decode_frame(result.records[0]).frame_index == 0);
+    CHECK(decode_frame(result.records[1]).frame_index == 2);
+    CHECK(decode_frame(result.records[1]).pixels == pixels(1280 * 1024, 2));
+    CHECK(decode_dvl_line(result.records[2]).line.ends_with("*de\r\n"));
+    REQUIRE(result.damage.size() == 1);
+    CHECK(result.damage[0].kind == DamageKind::PayloadCrcMismatch);
+    CHECK(result.damage[0].offset == kFileHeaderSize + record_size);
+    CHECK(result.damage[0].bytes_skipped == record_size);
+    CHECK_FALSE(result.complete);
+}
