@@ -1,2 +1,4 @@
 # Host tools: command-line tools (later: viewer, recorder, flasher, simulator, evaluation).
+add_subdirectory(common)
 add_subdirectory(extract)
+add_subdirectory(simulator)

@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
-# The product's main job on a fresh Debian 12 machine: installs the packages, builds the host tools
-# and runs them. Today that is the sensor's stripe extraction (the code the firmware runs) on the
-# reference frames beside the checkout; later issues replace it with a simulated pipeline survey.
-# usage: scripts/main-job.sh [slv-extract arguments...]
+# The product's main job on a fresh Debian 12 machine: installs the packages, builds the host tools,
+# renders a complete simulated pipeline survey (the straight-pipe preset: vehicle, sensor, water,
+# DVL) into a recording, then replays it through the sensor's stripe extraction (the code the
+# firmware runs) and scores it against the simulator's ground truth.
+# usage: scripts/main-job.sh [slv-sim arguments...]   e.g. --preset curved-pipe
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
 cmake --preset host-release >/dev/null
-cmake --build --preset host-release -j 2 --target slv-extract
-./build/host-release/host-tools/extract/slv-extract "$@"
+cmake --build --preset host-release -j 2 --target slv-sim slv-extract
+out=build/survey
+mkdir -p "$out"
+./build/host-release/host-tools/simulator/slv-sim -o "$out/survey" "$@"
+./build/host-release/host-tools/extract/slv-extract --recording "$out/survey.slvrec"

@@ -32,6 +32,9 @@ if(NOT SLV_DEVICE_BUILD)
   target_link_libraries(slv_host_tests PRIVATE slv_test_support slv_sdk slv_shared slv_catch_main slv_warnings)
   add_test(NAME host_tests COMMAND slv_host_tests)
 
+  # The simulator's own checks (tests/simulator/).
+  add_subdirectory(simulator)
+
   # Writes tests/golden/ (run by hand when the extraction's output is meant to change).
   add_executable(slv_make_golden_vectors tools/make_golden_vectors.cpp)
   target_link_libraries(slv_make_golden_vectors PRIVATE slv_test_support slv_sdk slv_shared)

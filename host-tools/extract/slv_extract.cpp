@@ -9,7 +9,9 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,7 @@
 #include "slv/calibration/sensor_json.hpp"
 #include "slv/features/feature_check.hpp"
 #include "slv/io/pgm.hpp"
+#include "slv/recording/recording_reader.hpp"
 #include "slv/stripe/extractor.hpp"
 
 using namespace slv;
@@ -67,38 +70,53 @@ TruthRows read_truth(const fs::path& csv, int width) {
     return rows;
 }
 
-// Columns found, columns more than 2 px from the truth, RMS error of the others.
+struct Score {
+    int visible = 0;  // columns with a ground-truth point
+    int found = 0;
+    int far = 0;      // found more than 2 px from every ground-truth point of the column
+    double sum2 = 0.0;
+    double worst = 0.0;
+    void add(const Score& o) {
+        visible += o.visible;
+        found += o.found;
+        far += o.far;
+        sum2 += o.sum2;
+        worst = std::max(worst, o.worst);
+    }
+    [[nodiscard]] double rms() const { return std::sqrt(sum2 / std::max(1, found - far)); }
+};
+
+// Columns found, columns more than 2 px from the truth, squared error of the others.
+Score score_laser(const stripe::StripeProfile& s, const std::vector<std::vector<double>>& truth) {
+    Score sc;
+    for (std::size_t u = 0; u < truth.size(); ++u) {
+        if (truth[u].empty()) {
+            continue;
+        }
+        ++sc.visible;
+        if (s.column_class[u] == stripe::ColumnClass::None) {
+            continue;
+        }
+        ++sc.found;
+        double error = 1e9;
+        for (const double v : truth[u]) {
+            error = std::min(error, std::abs(v - s.centre_v_q8[u] / 256.0));
+        }
+        if (error > 2.0) {
+            ++sc.far;
+        } else {
+            sc.sum2 += error * error;
+            sc.worst = std::max(sc.worst, error);
+        }
+    }
+    return sc;
+}
+
 void print_score(const stripe::FrameResult& r, const TruthRows& truth) {
     for (std::size_t laser = 0; laser < 2; ++laser) {
-        int visible = 0;
-        int found = 0;
-        int far = 0;
-        double sum2 = 0.0;
-        double worst = 0.0;
-        const auto& s = r.stripes[laser];
-        for (std::size_t u = 0; u < truth[laser].size(); ++u) {
-            if (truth[laser][u].empty()) {
-                continue;
-            }
-            ++visible;
-            if (s.column_class[u] == stripe::ColumnClass::None) {
-                continue;
-            }
-            ++found;
-            double error = 1e9;
-            for (const double v : truth[laser][u]) {
-                error = std::min(error, std::abs(v - s.centre_v_q8[u] / 256.0));
-            }
-            if (error > 2.0) {
-                ++far;
-            } else {
-                sum2 += error * error;
-                worst = std::max(worst, error);
-            }
-        }
+        const Score sc = score_laser(r.stripes[laser], truth[laser]);
         std::printf("  score laser %zu: %d of %d columns found (%.2f %%), %d more than 2 px off, RMS %.3f px, worst %.3f px\n",
-                    laser + 1, found, visible, 100.0 * found / std::max(1, visible), far,
-                    std::sqrt(sum2 / std::max(1, found - far)), worst);
+                    laser + 1, sc.found, sc.visible, 100.0 * sc.found / std::max(1, sc.visible), sc.far, sc.rms(), sc.worst);
     }
 }
 
@@ -170,6 +188,99 @@ void print_result(const stripe::FrameResult& r, double milliseconds) {
     }
 }
 
+// Replays a recording: extracts every frame and, if the ground-truth sidecar is beside it, scores
+// the centres against it. Prints a summary (statuses, columns found, RMS error).
+int replay(const fs::path& recording_path, double camera_to_seabed_mm) {
+    recording::RecordingReader reader(recording_path);
+    std::optional<recording::RecordingReader> truth_reader;
+    const fs::path truth_path = fs::path(recording_path).replace_extension(".slvgt");
+    if (fs::exists(truth_path)) {
+        truth_reader.emplace(truth_path);
+    }
+    auto extractor = std::make_unique<stripe::StripeExtractor>();
+    std::optional<recording::RecordingMetadata> metadata;
+    std::map<std::string, int> statuses;
+    Score total;
+    int frames = 0;
+    int features = 0;
+    while (auto record = reader.next()) {
+        if (record->is(recording::RecordType::Metadata)) {
+            metadata = recording::decode_metadata(*record);
+            const auto& scene = metadata->scene;
+            if (camera_to_seabed_mm <= 0.0 && scene.contains("working_distance_m")) {
+                // Simulated surveys keep the working distance to the pipe's top: add the pipe's height.
+                camera_to_seabed_mm = scene.at("working_distance_m").get<double>() * 1000.0 + 75.0;
+            }
+            calibration::SurveyGeometry survey;
+            survey.working_distance_mm = camera_to_seabed_mm > 0.0 ? camera_to_seabed_mm : 450.0;
+            const auto settings = calibration::derive_extraction_settings(metadata->calibration.geometry, survey);
+            if (!settings || !extractor->configure(*settings).ok) {
+                throw std::runtime_error("the recording's calibration gives no valid extraction settings");
+            }
+            continue;
+        }
+        if (!record->is(recording::RecordType::Frame)) {
+            continue;
+        }
+        if (!metadata) {
+            throw std::runtime_error("the recording has no metadata before its first frame");
+        }
+        const recording::FrameRecord frame = recording::decode_frame(*record);
+        const image::ImageView view{frame.pixels.data(), frame.width, frame.height, frame.width};
+        const stripe::FrameResult& r = extractor->extract(view);
+        ++frames;
+        ++statuses[stripe::describe(r.status)];
+        features += r.status == stripe::FrameStatus::FeaturesFound ? 1 : 0;
+        // The ground truth of the same frame (the sidecar holds them in frame order).
+        while (truth_reader) {
+            auto t = truth_reader->next();
+            if (!t) {
+                truth_reader.reset();
+                break;
+            }
+            if (!t->is(recording::RecordType::GroundTruth)) {
+                continue;
+            }
+            const recording::GroundTruthRecord g = recording::decode_ground_truth(*t);
+            if (g.frame_index != frame.frame_index) {
+                continue;
+            }
+            TruthRows truth;
+            for (auto& rows : truth) {
+                rows.resize(frame.width);
+            }
+            const auto& points = g.truth.at("points");
+            for (std::size_t i = 0; i < points.at("u").size(); ++i) {
+                const long column = std::lround(points["u"][i].get<double>());
+                const int laser = points["laser"][i].get<int>();
+                if (column >= 0 && column < frame.width && (laser == 1 || laser == 2)) {
+                    truth[static_cast<std::size_t>(laser - 1)][static_cast<std::size_t>(column)].push_back(
+                        points["v"][i].get<double>());
+                }
+            }
+            for (std::size_t laser = 0; laser < 2; ++laser) {
+                total.add(score_laser(r.stripes[laser], truth[laser]));
+            }
+            break;
+        }
+    }
+    std::printf("%s: %d frames, %d with the four pipe features\n", recording_path.c_str(), frames, features);
+    for (const auto& [status, count] : statuses) {
+        std::printf("  %5d  %s\n", count, status.c_str());
+    }
+    if (total.visible > 0) {
+        std::printf("  against the ground truth: %d of %d stripe columns found (%.2f %%), %d more than 2 px off, RMS %.3f px\n",
+                    total.found, total.visible, 100.0 * total.found / total.visible, total.far, total.rms());
+    }
+    for (const auto& d : reader.damage()) {
+        std::printf("  damage: %s\n", d.describe().c_str());
+    }
+    if (!reader.complete()) {
+        std::printf("  the recording is incomplete (cut short or damaged): the records above are what it held\n");
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -182,9 +293,14 @@ int main(int argc, char** argv) {
     app.add_option("-c,--calibration", calibration, "sensor calibration JSON (needed with frames)");
     app.add_option("-d,--working-distance", working_distance, "camera to seabed, mm")->check(CLI::Range(50.0, 5000.0));
     app.add_option("--reference", reference, "folder with the reference material (holds frames/)");
+    std::string recording_path;
+    app.add_option("-r,--recording", recording_path, "replay a recording (.slvrec), scored against its .slvgt if present");
     CLI11_PARSE(app, argc, argv);
 
     try {
+        if (!recording_path.empty()) {
+            return replay(recording_path, app.count("--working-distance") > 0 ? working_distance : 0.0);
+        }
         std::vector<Job> jobs;
         if (frames.empty()) {
             std::printf("No frames given: running on the reference frames in %s/frames\n", reference.c_str());

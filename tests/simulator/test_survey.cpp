@@ -1,0 +1,94 @@
+// The simulator end to end: a survey recording is reproducible bit for bit from its seed, and the
+// sensor's extraction core finds the rendered stripes where the simulator's truth puts them.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <memory>
+
+#include "slv/calibration/calibration_file.hpp"
+#include "slv/calibration/extraction_settings.hpp"
+#include "slv/recording/recording_reader.hpp"
+#include "slv/sim/render/frame_renderer.hpp"
+#include "slv/sim/scene/scene_builder.hpp"
+#include "slv/sim/survey/survey_runner.hpp"
+#include "slv/stripe/extractor.hpp"
+#include "temp_dir.hpp"
+
+using namespace slv;
+
+namespace {
+
+std::string file_bytes(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+TEST_CASE("survey: the same seed gives the same recording, bit for bit", "[survey]") {
+    test::TempDir dir;
+    sim::SurveySettings settings;
+    settings.max_frames = 3;
+    settings.seed = 7;
+    const auto calibration = calibration::default_calibration();
+    const sim::SurveySummary a = sim::run_survey(settings, calibration, dir / "a");
+    sim::run_survey(settings, calibration, dir / "b");
+    settings.seed = 8;
+    sim::run_survey(settings, calibration, dir / "c");
+    REQUIRE(a.frames == 3);
+    REQUIRE(a.ground_truth_points > 1000);
+    REQUIRE(file_bytes(dir / "a.slvrec") == file_bytes(dir / "b.slvrec"));
+    REQUIRE(file_bytes(dir / "a.slvgt") == file_bytes(dir / "b.slvgt"));
+    REQUIRE(file_bytes(dir / "a.slvrec") != file_bytes(dir / "c.slvrec"));
+
+    // The recording reads back complete, with its frames, DVL lines and calibration.
+    recording::RecordingReader reader(dir / "a.slvrec");
+    std::map<std::uint16_t, int> counts;
+    while (auto r = reader.next()) {
+        ++counts[r->type];
+    }
+    REQUIRE(reader.complete());
+    REQUIRE(counts[static_cast<std::uint16_t>(recording::RecordType::Frame)] == 3);
+    REQUIRE(counts[static_cast<std::uint16_t>(recording::RecordType::Metadata)] == 1);
+}
+
+TEST_CASE("survey: noise-free flat target, extraction within 0.1 px of the simulator's truth", "[survey]") {
+    const auto calibration = calibration::default_calibration();
+    nlohmann::json scene_json = sim::scene::preset_scene_json("straight-pipe");
+    scene_json["objects"] = nlohmann::json::array();  // the flat seabed alone
+    const sim::scene::Scene scene = sim::scene::scene_from_json(scene_json);
+    // Camera 450 mm above the seabed, looking straight down.
+    Eigen::Isometry3d T_world_cam = Eigen::Isometry3d::Identity();
+    T_world_cam.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;
+    T_world_cam.translation() = Eigen::Vector3d(0, 0, 450);
+    sim::render::RenderParameters parameters;
+    parameters.image.exposure_s = calibration.exposure_s;
+    const sim::render::RenderedFrame frame = sim::render::render_frame(calibration.geometry, scene, T_world_cam, parameters, 3);
+
+    calibration::SurveyGeometry survey;
+    survey.working_distance_mm = 450.0;
+    const auto settings = calibration::derive_extraction_settings(calibration.geometry, survey);
+    REQUIRE(settings.has_value());
+    auto extractor = std::make_unique<stripe::StripeExtractor>();
+    REQUIRE(extractor->configure(*settings).ok);
+    const stripe::FrameResult& r = extractor->extract(frame.clean.view());
+    REQUIRE(r.status == stripe::FrameStatus::PipeNotInView);
+    int compared = 0;
+    double worst = 0.0;
+    for (const auto& g : frame.ground_truth) {
+        const auto u = static_cast<std::size_t>(std::lround(g.u));
+        const auto& s = r.stripes[static_cast<std::size_t>(g.laser - 1)];
+        if (std::abs(g.u - static_cast<double>(u)) > 1e-6 || s.column_class[u] == stripe::ColumnClass::None) {
+            continue;
+        }
+        worst = std::max(worst, std::abs(s.centre_v_q8[u] / 256.0 - g.v));
+        ++compared;
+    }
+    INFO("compared " << compared << " columns, worst " << worst << " px");
+    REQUIRE(compared >= 0.98 * 2 * 1280);
+    REQUIRE(worst <= 0.1);
+}
