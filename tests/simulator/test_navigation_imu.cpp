@@ -5,7 +5,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "slv/sim/navigation/gaussian_rng.hpp"
+#include "slv/random/deterministic_rng.hpp"
 #include "slv/sim/navigation/imu.hpp"
 
 namespace {
@@ -35,17 +35,17 @@ Stats statsOf(const std::vector<double>& values)
 
 TEST_CASE("the Gaussian source is standard normal and reproducible", "[navigation]")
 {
-    GaussianRng rng(42);
+    slv::random::DeterministicRng rng(42);
     std::vector<double> values;
     for (int i = 0; i < 200'000; ++i) {
-        values.push_back(rng.standardNormal());
+        values.push_back(rng.gaussian());
     }
     const Stats s = statsOf(values);
     CHECK(std::abs(s.mean) < 0.01);
     CHECK(s.sigma == Approx(1.0).epsilon(0.01));
-    GaussianRng again(42);
-    CHECK(again.standardNormal() == values[0]);
-    CHECK(again.standardNormal() == values[1]);
+    slv::random::DeterministicRng again(42);
+    CHECK(again.gaussian() == values[0]);
+    CHECK(again.gaussian() == values[1]);
 }
 
 TEST_CASE("a level IMU at rest measures gravity plus bias with the documented noise", "[navigation]")

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "deterministic_rng.hpp"
+#include "slv/random/deterministic_rng.hpp"
 
 namespace slv::test {
 
@@ -85,7 +85,7 @@ std::size_t to_size(int i) { return static_cast<std::size_t>(i); }
 // Value noise: uniform lattice values in [-1, 1], smoothstep-bilinear in between.
 class ValueNoise {
 public:
-    ValueNoise(DeterministicRng& rng, int width, int height, double cell)
+    ValueNoise(slv::random::DeterministicRng& rng, int width, int height, double cell)
         : cell_(cell), nx_(static_cast<int>(std::ceil(width / cell)) + 2),
           ny_(static_cast<int>(std::ceil(height / cell)) + 2), lattice_(to_size(nx_) * to_size(ny_)) {
         for (double& x : lattice_) x = rng.uniform(-1.0, 1.0);
@@ -116,7 +116,7 @@ std::vector<double> render_background(const SyntheticFrameParams& p) {
     const std::size_t w = to_size(p.width);
     std::vector<double> bg(w * to_size(p.height), p.background_dn);
     if (p.ambient_texture_dn == 0.0) return bg;
-    DeterministicRng rng(stream_seed(p.seed, Stream::Texture));
+    slv::random::DeterministicRng rng(stream_seed(p.seed, Stream::Texture));
     const ValueNoise coarse(rng, p.width, p.height, p.ambient_texture_cell_px);
     const ValueNoise fine(rng, p.width, p.height, std::max(1.0, p.ambient_texture_cell_px / 4.0));
     for (int v = 0; v < p.height; ++v)
@@ -186,7 +186,7 @@ StripeTruth render_stripe(const SyntheticFrameParams& p, const SyntheticStripe& 
 }
 
 std::vector<MarineSnowBlob> place_marine_snow(const SyntheticFrameParams& p) {
-    DeterministicRng rng(stream_seed(p.seed, Stream::MarineSnow));
+    slv::random::DeterministicRng rng(stream_seed(p.seed, Stream::MarineSnow));
     std::vector<MarineSnowBlob> blobs(to_size(p.marine_snow_count));
     for (MarineSnowBlob& b : blobs) {
         b.u = rng.uniform(-0.5, p.width - 0.5);
@@ -214,7 +214,7 @@ void add_marine_snow(const SyntheticFrameParams& p, const std::vector<MarineSnow
 
 // A unit-variance Gaussian field, white or blurred by a Gaussian of sigma `grain` (with the kernel
 // scaled so that the variance stays 1; drawn on a padded field so the borders are not special).
-std::vector<double> gaussian_field(DeterministicRng& rng, int width, int height, double grain) {
+std::vector<double> gaussian_field(slv::random::DeterministicRng& rng, int width, int height, double grain) {
     const std::size_t w = to_size(width);
     const std::size_t h = to_size(height);
     if (grain == 0.0) {
@@ -255,7 +255,7 @@ std::vector<double> gaussian_field(DeterministicRng& rng, int width, int height,
 
 // Log-normal speckle factor with mean 1 and std/mean = contrast.
 void apply_speckle(const SyntheticFrameParams& p, std::vector<double>& laser) {
-    DeterministicRng rng(stream_seed(p.seed, Stream::Speckle));
+    slv::random::DeterministicRng rng(stream_seed(p.seed, Stream::Speckle));
     const std::vector<double> field = gaussian_field(rng, p.width, p.height, p.speckle_grain_px);
     const double s = std::sqrt(std::log(1.0 + p.speckle_contrast * p.speckle_contrast));
     for (std::size_t i = 0; i < laser.size(); ++i)
@@ -281,8 +281,8 @@ SyntheticFrame generate_synthetic_frame(const SyntheticFrameParams& p) {
     }
     if (p.speckle_contrast > 0.0) apply_speckle(p, laser);
 
-    DeterministicRng shot_rng(stream_seed(p.seed, Stream::Shot));
-    DeterministicRng read_rng(stream_seed(p.seed, Stream::Read));
+    slv::random::DeterministicRng shot_rng(stream_seed(p.seed, Stream::Shot));
+    slv::random::DeterministicRng read_rng(stream_seed(p.seed, Stream::Read));
     const double gain = p.shot_noise_electrons_per_dn;
     frame.image = GrayImage(p.width, p.height);
     for (std::size_t i = 0; i < bg.size(); ++i) {

@@ -97,7 +97,7 @@ void DvlA50::update(const VehicleState& truth)
         DvlVelocityReport report = measureVelocity(truth_at_validity_ ? *truth_at_validity_ : truth, cycle_validity_us_);
         const SimTimeUs processing_us =
             params_.processing_min_us +
-            static_cast<SimTimeUs>(rng_.uniform01() * static_cast<double>(params_.processing_max_us - params_.processing_min_us));
+            static_cast<SimTimeUs>(rng_.uniform() * static_cast<double>(params_.processing_max_us - params_.processing_min_us));
         report.time_of_transmission_us = cycle_end_us_ + processing_us;
         if (report.velocity_valid) {
             dr_velocity_ = report.velocity;

@@ -324,7 +324,7 @@ void FrameRenderer::render(const scene::Scene& scene, const Eigen::Isometry3d& T
         if (ambient_rays_.empty()) ambient_rays_ = ambient_rays(sensor_, grid);
         draw_ambient(other_electrons_, ambient_rays_, grid, sensor_, scene, T_world_cam, parameters_, aperture);
     }
-    Random rng(seed);
+    slv::random::DeterministicRng rng(seed);
     add_marine_snow(other_electrons_, width, height, parameters_.image, rng);
     form_images(frame, laser_electrons_, other_electrons_, width, height, laser.lit_bands(), parameters_.image, rng);
 }

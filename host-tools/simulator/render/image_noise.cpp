@@ -18,7 +18,7 @@ std::size_t at(int u, int v, int width) {
 
 }  // namespace
 
-void add_marine_snow(std::vector<double>& electrons, int width, int height, const ImageModel& model, Random& rng) {
+void add_marine_snow(std::vector<double>& electrons, int width, int height, const ImageModel& model, slv::random::DeterministicRng& rng) {
     for (int i = 0; i < model.marine_snow_count; ++i) {
         const double u = -0.5 + rng.uniform() * width, v = -0.5 + rng.uniform() * height;
         const double sigma = 0.6 + 1.9 * rng.uniform();
@@ -32,7 +32,7 @@ void add_marine_snow(std::vector<double>& electrons, int width, int height, cons
 }
 
 void apply_speckle(std::vector<double>& laser, int width, int height, const PixelBox& box, double contrast,
-                   double grain_px, Random& rng) {
+                   double grain_px, slv::random::DeterministicRng& rng) {
     if (contrast <= 0.0 || box.min_u > box.max_u || box.min_v > box.max_v) return;
     const int radius = std::max(1, static_cast<int>(std::ceil(3.0 * grain_px)));
     std::vector<double> kernel(static_cast<std::size_t>(2 * radius + 1));
@@ -68,7 +68,7 @@ void apply_speckle(std::vector<double>& laser, int width, int height, const Pixe
 
 void form_images(RenderedFrame& frame, std::vector<double>& laser_electrons,
                  const std::vector<double>& other_electrons, int width, int height, const std::vector<PixelBox>& lit,
-                 const ImageModel& model, Random& rng) {
+                 const ImageModel& model, slv::random::DeterministicRng& rng) {
     const std::size_t count = laser_electrons.size();
     frame.expected_electrons.resize(count);
     for (auto* image : {&frame.image, &frame.clean}) {

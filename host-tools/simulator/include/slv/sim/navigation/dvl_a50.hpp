@@ -33,7 +33,7 @@
 #include <vector>
 
 #include "slv/sim/navigation/dvl_protocol.hpp"
-#include "slv/sim/navigation/gaussian_rng.hpp"
+#include "slv/random/deterministic_rng.hpp"
 #include "slv/sim/navigation/imu.hpp"
 #include "slv/sim/vehicle/vehicle_state.hpp"
 
@@ -121,7 +121,7 @@ private:
 
     DvlA50Params params_;
     DvlConfig config_;
-    GaussianRng rng_;
+    slv::random::DeterministicRng rng_;
     ImuModel imu_;
     SeabedAltitudeFunction altitude_;
     std::array<Eigen::Vector3d, 4> beam_directions_{};

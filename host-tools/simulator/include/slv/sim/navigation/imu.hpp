@@ -12,7 +12,7 @@
 
 #include <Eigen/Core>
 
-#include "slv/sim/navigation/gaussian_rng.hpp"
+#include "slv/random/deterministic_rng.hpp"
 #include "slv/sim/vehicle/vehicle_state.hpp"
 
 namespace slv::sim {
@@ -52,7 +52,7 @@ private:
     Eigen::Vector3d gaussianVector(double sigma);
 
     ImuParams params_;
-    GaussianRng rng_;
+    slv::random::DeterministicRng rng_;
     SimTimeUs period_us_;
     Eigen::Vector3d gyro_bias_;
     Eigen::Vector3d accel_bias_;
