@@ -56,6 +56,44 @@ TEST_CASE("survey: the same seed gives the same recording, bit for bit", "[surve
     REQUIRE(counts[static_cast<std::uint16_t>(recording::RecordType::Metadata)] == 1);
 }
 
+TEST_CASE("survey: a scene file renders like its preset; a bad one is refused", "[survey]") {
+    test::TempDir dir;
+    {
+        std::ofstream out(dir / "scene.json");
+        out << nlohmann::json{{"scene", sim::scene::preset_scene_json("curved-pipe")}}.dump();
+        std::ofstream bad(dir / "bad.json");
+        bad << "{\"objects\": [";
+    }
+    sim::SurveySettings from_file;
+    from_file.scene_file = dir / "scene.json";
+    from_file.max_frames = 2;
+    sim::SurveySettings from_preset;
+    from_preset.preset = "curved-pipe";
+    from_preset.max_frames = 2;
+    const auto calibration = calibration::default_calibration();
+    sim::run_survey(from_file, calibration, dir / "file");
+    sim::run_survey(from_preset, calibration, dir / "preset");
+    // Same frames and the same truth (the metadata differs: it names the scene's source).
+    const auto frames_of = [](const std::filesystem::path& path) {
+        recording::RecordingReader reader(path);
+        std::vector<std::vector<std::uint8_t>> payloads;
+        while (auto r = reader.next()) {
+            if (r->is(recording::RecordType::Frame) || r->is(recording::RecordType::GroundTruth)) {
+                payloads.push_back(r->payload);
+            }
+        }
+        return payloads;
+    };
+    REQUIRE(frames_of(dir / "file.slvrec") == frames_of(dir / "preset.slvrec"));
+    REQUIRE(frames_of(dir / "file.slvgt") == frames_of(dir / "preset.slvgt"));
+    REQUIRE(frames_of(dir / "file.slvrec").size() == 2);
+    sim::SurveySettings bad;
+    bad.scene_file = dir / "bad.json";
+    REQUIRE_THROWS_WITH(sim::run_survey(bad, calibration, dir / "bad"), Catch::Contains("not valid JSON"));
+    bad.scene_file = dir / "missing.json";
+    REQUIRE_THROWS_WITH(sim::run_survey(bad, calibration, dir / "bad"), Catch::Contains("cannot open"));
+}
+
 TEST_CASE("survey: noise-free flat target, extraction within 0.1 px of the simulator's truth", "[survey]") {
     const auto calibration = calibration::default_calibration();
     nlohmann::json scene_json = sim::scene::preset_scene_json("straight-pipe");

@@ -1,6 +1,7 @@
 #include "slv/sim/survey/survey_runner.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
 #include <vector>
 
@@ -101,6 +102,31 @@ json frame_truth(const render::RenderedFrame& frame, const scene::Scene& scene, 
             {"points", points}};
 }
 
+// The scene: a file (a scene object, or a document holding one under "scene") or a preset.
+json load_scene_json(const SurveySettings& settings) {
+    if (settings.scene_file.empty()) {
+        return scene::preset_scene_json(settings.preset);
+    }
+    std::ifstream in(settings.scene_file);
+    if (!in) {
+        throw std::runtime_error("survey: cannot open scene file " + settings.scene_file.string());
+    }
+    json document;
+    try {
+        document = json::parse(in);
+    } catch (const json::parse_error& e) {
+        throw std::runtime_error("survey: " + settings.scene_file.string() + " is not valid JSON: " + e.what());
+    }
+    json scene = document.contains("scene") ? document.at("scene") : document;
+    if (!scene.contains("objects")) {
+        throw std::runtime_error("survey: " + settings.scene_file.string() + " holds no scene (no \"objects\")");
+    }
+    if (!scene.contains("name")) {
+        scene["name"] = settings.scene_file.stem().string();
+    }
+    return scene;
+}
+
 }  // namespace
 
 SurveySummary run_survey(const SurveySettings& settings, const calibration::SensorCalibration& calibration,
@@ -111,7 +137,7 @@ SurveySummary run_survey(const SurveySettings& settings, const calibration::Sens
     if (!(settings.speed_mps > 0.0 && settings.speed_mps <= 2.0)) {
         throw std::invalid_argument("survey: speed_mps must be in (0, 2] m/s");
     }
-    const json scene_json = scene::preset_scene_json(settings.preset);
+    const json scene_json = load_scene_json(settings);
     const scene::Scene scene = scene::scene_from_json(scene_json);
     SurveyPath path = survey_path(scene_json);
     // Run-in: start a little before the first point, along the first leg.
@@ -142,7 +168,8 @@ SurveySummary run_survey(const SurveySettings& settings, const calibration::Sens
     metadata.calibration = calibration;
     metadata.creator = "slv-sim";
     metadata.clock_source = recording::kClockSimulated;
-    metadata.scene = {{"preset", settings.preset}, {"scene", scene_json}, {"seed", settings.seed},
+    metadata.scene = {{"preset", settings.scene_file.empty() ? settings.preset : std::string()},
+                      {"scene_file", settings.scene_file.string()}, {"scene", scene_json}, {"seed", settings.seed},
                       {"frame_rate_hz", settings.frame_rate_hz}, {"speed_mps", settings.speed_mps},
                       {"working_distance_m", settings.working_distance_m}};
     recording.write_metadata(vehicle.nowUs(), metadata);

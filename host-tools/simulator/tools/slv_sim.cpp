@@ -17,7 +17,10 @@ int main(int argc, char** argv) {
     std::string output = "survey";
     std::string calibration_path;
     bool list = false;
+    std::string scene_file;
     app.add_option("-p,--preset", settings.preset, "scene preset (--list shows them)");
+    app.add_option("-s,--scene", scene_file, "scene JSON file instead of a preset (docs/scene-format.md)")
+        ->check(CLI::ExistingFile);
     app.add_option("-o,--output", output, "output path without extension: writes .slvrec and .slvgt");
     app.add_option("-c,--calibration", calibration_path, "sensor calibration file (default: the built-in one)");
     app.add_option("--seed", settings.seed, "random seed: the same seed gives the same recording, bit for bit");
@@ -35,14 +38,16 @@ int main(int argc, char** argv) {
         }
         return 0;
     }
+    settings.scene_file = scene_file;
+    const std::string what = scene_file.empty() ? settings.preset : scene_file;
     try {
         const auto calibration =
             calibration_path.empty() ? slv::calibration::default_calibration() : slv::calibration::read_calibration(calibration_path);
-        slv::tools::ProgressBar bar("rendering " + settings.preset, 1);
+        slv::tools::ProgressBar bar("rendering " + what, 1);
         const slv::sim::SurveySummary summary = slv::sim::run_survey(settings, calibration, output, [&](int done, int planned) {
             static int last_planned = 0;
             if (planned != last_planned) {
-                bar = slv::tools::ProgressBar("rendering " + settings.preset, static_cast<std::uint64_t>(planned));
+                bar = slv::tools::ProgressBar("rendering " + what, static_cast<std::uint64_t>(planned));
                 last_planned = planned;
             }
             bar.update(static_cast<std::uint64_t>(done));

@@ -13,6 +13,7 @@ namespace slv::sim {
 
 struct SurveySettings {
     std::string preset = "straight-pipe";  // a scene preset (scene::preset_names())
+    std::filesystem::path scene_file;      // a scene JSON file instead (docs/scene-format.md)
     double frame_rate_hz = 20.0;           // camera frames (the paper's point clouds come at about 20 Hz)
     double speed_mps = 0.15;               // along the pipe
     double working_distance_m = 0.45;      // camera to the pipe's top (or to the object)
