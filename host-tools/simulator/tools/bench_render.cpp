@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "reference_frame.hpp"
+#include "slv/calibration/calibration_file.hpp"
 #include "slv/sim/render/frame_renderer.hpp"
 #include "slv/sim/scene/scene_builder.hpp"
 
@@ -80,8 +81,30 @@ void BM_FanAndGroundTruth(benchmark::State& state) {
     state.SetLabel(kCases[state.range(0)]);
 }
 
+// A frame of a simulated survey as slv-sim renders it: the straight-pipe preset, the default
+// calibration and render parameters, the camera 450 mm above the pipe's top looking down.
+void BM_RenderSurveyFrame(benchmark::State& state) {
+    const auto calibration = slv::calibration::default_calibration();
+    const scene::Scene scene = scene::preset_scene("straight-pipe");
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;
+    pose.translation() = Eigen::Vector3d(0.0, 0.0, 75.0 + 450.0);
+    render::RenderParameters parameters;
+    parameters.image.exposure_s = calibration.exposure_s;
+    render::FrameRenderer renderer(calibration.geometry, parameters);
+    render::RenderedFrame frame;
+    std::uint64_t seed = 1;
+    for (auto _ : state) {
+        renderer.render(scene, pose, seed++, frame);
+        benchmark::DoNotOptimize(frame.image.pixels.data());
+    }
+    state.SetLabel("straight-pipe survey frame");
+    state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 }  // namespace
 
+BENCHMARK(BM_RenderSurveyFrame)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderFrame)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderLaserOnly)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FanAndGroundTruth)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
