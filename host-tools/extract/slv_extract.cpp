@@ -20,6 +20,7 @@
 
 #include "slv/calibration/extraction_settings.hpp"
 #include "slv/calibration/sensor_json.hpp"
+#include "slv/evaluation/stripe_score.hpp"
 #include "slv/features/feature_check.hpp"
 #include "slv/io/pgm.hpp"
 #include "slv/recording/recording_reader.hpp"
@@ -39,7 +40,7 @@ struct Job {
 
 // Ground-truth stripe centres of a reference frame: per laser, per column, the rows of every
 // stripe piece crossing it (columns laser, piece, u, v, ...).
-using TruthRows = std::array<std::vector<std::vector<double>>, 2>;
+using TruthRows = std::array<evaluation::ColumnTruth, 2>;
 
 TruthRows read_truth(const fs::path& csv, int width) {
     std::ifstream in(csv);
@@ -70,53 +71,11 @@ TruthRows read_truth(const fs::path& csv, int width) {
     return rows;
 }
 
-struct Score {
-    int visible = 0;  // columns with a ground-truth point
-    int found = 0;
-    int far = 0;      // found more than 2 px from every ground-truth point of the column
-    double sum2 = 0.0;
-    double worst = 0.0;
-    void add(const Score& o) {
-        visible += o.visible;
-        found += o.found;
-        far += o.far;
-        sum2 += o.sum2;
-        worst = std::max(worst, o.worst);
-    }
-    [[nodiscard]] double rms() const { return std::sqrt(sum2 / std::max(1, found - far)); }
-};
-
-// Columns found, columns more than 2 px from the truth, squared error of the others.
-Score score_laser(const stripe::StripeProfile& s, const std::vector<std::vector<double>>& truth) {
-    Score sc;
-    for (std::size_t u = 0; u < truth.size(); ++u) {
-        if (truth[u].empty()) {
-            continue;
-        }
-        ++sc.visible;
-        if (s.column_class[u] == stripe::ColumnClass::None) {
-            continue;
-        }
-        ++sc.found;
-        double error = 1e9;
-        for (const double v : truth[u]) {
-            error = std::min(error, std::abs(v - s.centre_v_q8[u] / 256.0));
-        }
-        if (error > 2.0) {
-            ++sc.far;
-        } else {
-            sc.sum2 += error * error;
-            sc.worst = std::max(sc.worst, error);
-        }
-    }
-    return sc;
-}
-
 void print_score(const stripe::FrameResult& r, const TruthRows& truth) {
     for (std::size_t laser = 0; laser < 2; ++laser) {
-        const Score sc = score_laser(r.stripes[laser], truth[laser]);
+        const evaluation::StripeScore sc = evaluation::score_stripe(r.stripes[laser], truth[laser]);
         std::printf("  score laser %zu: %d of %d columns found (%.2f %%), %d more than 2 px off, RMS %.3f px, worst %.3f px\n",
-                    laser + 1, sc.found, sc.visible, 100.0 * sc.found / std::max(1, sc.visible), sc.far, sc.rms(), sc.worst);
+                    laser + 1, sc.found, sc.visible, sc.found_percent(), sc.far, sc.rms(), sc.worst);
     }
 }
 
@@ -200,7 +159,7 @@ int replay(const fs::path& recording_path, double camera_to_seabed_mm) {
     auto extractor = std::make_unique<stripe::StripeExtractor>();
     std::optional<recording::RecordingMetadata> metadata;
     std::map<std::string, int> statuses;
-    Score total;
+    evaluation::StripeScore total;
     int frames = 0;
     int features = 0;
     while (auto record = reader.next()) {
@@ -259,7 +218,7 @@ int replay(const fs::path& recording_path, double camera_to_seabed_mm) {
                 }
             }
             for (std::size_t laser = 0; laser < 2; ++laser) {
-                total.add(score_laser(r.stripes[laser], truth[laser]));
+                total.add(evaluation::score_stripe(r.stripes[laser], truth[laser]));
             }
             break;
         }
@@ -270,7 +229,7 @@ int replay(const fs::path& recording_path, double camera_to_seabed_mm) {
     }
     if (total.visible > 0) {
         std::printf("  against the ground truth: %d of %d stripe columns found (%.2f %%), %d more than 2 px off, RMS %.3f px\n",
-                    total.found, total.visible, 100.0 * total.found / total.visible, total.far, total.rms());
+                    total.found, total.visible, total.found_percent(), total.far, total.rms());
     }
     for (const auto& d : reader.damage()) {
         std::printf("  damage: %s\n", d.describe().c_str());

@@ -9,6 +9,7 @@
 
 #include "reference_frame.hpp"
 #include "slv/calibration/extraction_settings.hpp"
+#include "slv/evaluation/stripe_score.hpp"
 #include "slv/stripe/extractor.hpp"
 
 using namespace slv;
@@ -30,41 +31,15 @@ Case load(const std::string& name) {
     return c;
 }
 
-struct StripeScore {
-    int visible = 0;  // columns with a ground-truth point
-    int found = 0;
-    int far = 0;      // found more than 2 px from every ground-truth point of the column
-    double rms = 0.0;
-};
-
-StripeScore score(const stripe::StripeProfile& p, const std::vector<test::ReferenceGtPoint>& gt, int laser) {
-    std::map<int, std::vector<double>> rows;  // column -> ground-truth rows (several pieces may share one)
+evaluation::StripeScore score(const stripe::StripeProfile& p, const std::vector<test::ReferenceGtPoint>& gt, int laser) {
+    evaluation::ColumnTruth rows(image::kMaxWidth);
     for (const auto& g : gt) {
-        if (g.laser == laser) {
-            rows[static_cast<int>(std::lround(g.u))].push_back(g.v);
+        const long u = std::lround(g.u);
+        if (g.laser == laser && u >= 0 && u < image::kMaxWidth) {
+            rows[static_cast<std::size_t>(u)].push_back(g.v);
         }
     }
-    StripeScore s;
-    double sum2 = 0.0;
-    for (const auto& [u, vs] : rows) {
-        ++s.visible;
-        if (p.column_class[static_cast<std::size_t>(u)] == stripe::ColumnClass::None) {
-            continue;
-        }
-        ++s.found;
-        const double v = p.centre_v_q8[static_cast<std::size_t>(u)] / 256.0;
-        double best = 1e9;
-        for (double g : vs) {
-            best = std::abs(g - v) < std::abs(best) ? g - v : best;
-        }
-        if (std::abs(best) > 2.0) {
-            ++s.far;
-        } else {
-            sum2 += best * best;
-        }
-    }
-    s.rms = std::sqrt(sum2 / std::max(1, s.found - s.far));
-    return s;
+    return evaluation::score_stripe(p, rows);
 }
 
 void check_accuracy(const std::string& name) {
@@ -74,12 +49,12 @@ void check_accuracy(const std::string& name) {
     for (const bool clean : {true, false}) {
         const stripe::FrameResult& r = extractor->extract((clean ? c.frame.image_clean : c.frame.image).view());
         for (int laser = 1; laser <= 2; ++laser) {
-            const StripeScore s = score(r.stripes[static_cast<std::size_t>(laser - 1)], c.frame.ground_truth, laser);
+            const evaluation::StripeScore s = score(r.stripes[static_cast<std::size_t>(laser - 1)], c.frame.ground_truth, laser);
             INFO(name << (clean ? " clean" : " noisy") << " laser " << laser << ": found " << s.found << "/"
-                      << s.visible << ", far " << s.far << ", rms " << s.rms << " px");
+                      << s.visible << ", far " << s.far << ", rms " << s.rms() << " px");
             CHECK(s.found >= 0.98 * s.visible);
             CHECK(s.far == 0);
-            CHECK(s.rms <= (clean ? 0.05 : 0.3));
+            CHECK(s.rms() <= (clean ? 0.05 : 0.3));
         }
     }
 }
