@@ -18,7 +18,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "slv/calibration/extraction_settings.hpp"
+#include "slv/extraction/sensor_extractor.hpp"
 #include "slv/calibration/sensor_json.hpp"
 #include "slv/evaluation/stripe_score.hpp"
 #include "slv/features/feature_check.hpp"
@@ -34,7 +34,7 @@ namespace {
 struct Job {
     fs::path frame;
     fs::path calibration;
-    double working_distance_mm = 0.0;
+    double seabed_hint_mm = 0.0;  // 0: none (the extraction needs no working distance)
     fs::path ground_truth;  // reference frames: the CSV of exact stripe centres
 };
 
@@ -90,7 +90,7 @@ const char* describe(features::FeatureVerdict verdict) {
     return "unknown";
 }
 
-// A reference folder holds frame_0000.pgm with its calibration and camera height in frame_0000.json.
+// A reference folder holds frame_0000.pgm with its calibration in frame_0000.json.
 std::vector<Job> reference_jobs(const fs::path& frames_dir) {
     std::vector<Job> jobs;
     for (const char* name : {"pb_straight_pipe_parallel", "a_flat_seabed_450", "d_plate_700"}) {
@@ -100,10 +100,8 @@ std::vector<Job> reference_jobs(const fs::path& frames_dir) {
             throw std::runtime_error("cannot open " + (folder / "frame_0000.json").string() +
                                      " (pass --reference with the folder holding frames/)");
         }
-        const auto doc = nlohmann::json::parse(in);
-        const double height = doc.at("camera_pose").at("T_world_cam").at(2).at(3).get<double>();
-        jobs.push_back({folder / "frame_0000_clean.pgm", folder / "frame_0000.json", height, folder / "frame_0000_gt.csv"});
-        jobs.push_back({folder / "frame_0000.pgm", folder / "frame_0000.json", height, folder / "frame_0000_gt.csv"});
+        jobs.push_back({folder / "frame_0000_clean.pgm", folder / "frame_0000.json", 0.0, folder / "frame_0000_gt.csv"});
+        jobs.push_back({folder / "frame_0000.pgm", folder / "frame_0000.json", 0.0, folder / "frame_0000_gt.csv"});
     }
     return jobs;
 }
@@ -115,6 +113,10 @@ void print_result(const stripe::FrameResult& r, double milliseconds) {
     for (std::uint8_t i = 0; i < r.peak_count; ++i) {
         std::printf(" %u", r.peak_rows[i]);
     }
+    std::printf("\n  attribution: %s", stripe::describe(r.attribution));
+    if (r.unattributed_peaks > 0 || r.contested_peaks > 0) {
+        std::printf(" (%u peaks no laser explains, %u either could claim: dropped)", r.unattributed_peaks, r.contested_peaks);
+    }
     std::printf("\n");
     for (int laser = 0; laser < 2; ++laser) {
         const stripe::StripeProfile& s = r.stripes[static_cast<std::size_t>(laser)];
@@ -122,7 +124,8 @@ void print_result(const stripe::FrameResult& r, double milliseconds) {
         if (s.status == stripe::StripeStatus::NotFound) {
             continue;
         }
-        std::printf("    region rows %u-%u, seabed row %u", s.region_top, s.region_bottom, s.seabed_peak_row);
+        std::printf("    region rows %u-%u, seabed row %u (%d mm on this sheet)", s.region_top, s.region_bottom,
+                    s.seabed_peak_row, static_cast<int>(s.seabed_peak_depth_mm));
         if (s.has_pipe_peak) {
             std::printf(", pipe row %u", s.pipe_peak_row);
         }
@@ -133,6 +136,10 @@ void print_result(const stripe::FrameResult& r, double milliseconds) {
             on_pipe += c == stripe::ColumnClass::Pipe ? 1 : 0;
         }
         std::printf("    centres in %u columns (%d on the pipe)", s.valid_columns, on_pipe);
+        if (s.columns_off_sheet > 0 || s.pieces_behind_seabed > 0) {
+            std::printf("; dropped: %u centres off this sheet, %u pieces behind the seabed", s.columns_off_sheet,
+                        s.pieces_behind_seabed);
+        }
         if (s.pipe_segment_known()) {
             std::printf("; pipe segment columns %u-%u", s.pipe.first_column, s.pipe.last_column);
         }
@@ -149,14 +156,14 @@ void print_result(const stripe::FrameResult& r, double milliseconds) {
 
 // Replays a recording: extracts every frame and, if the ground-truth sidecar is beside it, scores
 // the centres against it. Prints a summary (statuses, columns found, RMS error).
-int replay(const fs::path& recording_path, double camera_to_seabed_mm) {
+int replay(const fs::path& recording_path, double seabed_hint_mm) {
     recording::RecordingReader reader(recording_path);
     std::optional<recording::RecordingReader> truth_reader;
     const fs::path truth_path = fs::path(recording_path).replace_extension(".slvgt");
     if (fs::exists(truth_path)) {
         truth_reader.emplace(truth_path);
     }
-    auto extractor = std::make_unique<stripe::StripeExtractor>();
+    std::unique_ptr<extraction::SensorExtractor> extractor;
     std::optional<recording::RecordingMetadata> metadata;
     std::map<std::string, int> statuses;
     evaluation::StripeScore total;
@@ -165,17 +172,8 @@ int replay(const fs::path& recording_path, double camera_to_seabed_mm) {
     while (auto record = reader.next()) {
         if (record->is(recording::RecordType::Metadata)) {
             metadata = recording::decode_metadata(*record);
-            const auto& scene = metadata->scene;
-            if (camera_to_seabed_mm <= 0.0 && scene.contains("working_distance_m")) {
-                // Simulated surveys keep the working distance to the pipe's top: add the pipe's height.
-                camera_to_seabed_mm = scene.at("working_distance_m").get<double>() * 1000.0 + 75.0;
-            }
-            calibration::SurveyGeometry survey;
-            survey.working_distance_mm = camera_to_seabed_mm > 0.0 ? camera_to_seabed_mm : 450.0;
-            const auto settings = calibration::derive_extraction_settings(metadata->calibration.geometry, survey);
-            if (!settings || !extractor->configure(*settings).ok) {
-                throw std::runtime_error("the recording's calibration gives no valid extraction settings");
-            }
+            extractor = std::make_unique<extraction::SensorExtractor>(metadata->calibration.geometry);
+            if (seabed_hint_mm > 0.0) extractor->set_altitude_hint(seabed_hint_mm);
             continue;
         }
         if (!record->is(recording::RecordType::Frame)) {
@@ -246,11 +244,14 @@ int main(int argc, char** argv) {
     CLI::App app{"Runs the SLV sensor's stripe extraction on frames and prints what it found."};
     std::vector<std::string> frames;
     std::string calibration;
-    double working_distance = 450.0;
+    double seabed_hint = 0.0;
     std::string reference = SLV_DEFAULT_REFERENCE_DIR;
     app.add_option("frames", frames, "PGM frames (8-bit, P5); without any, the reference frames are used");
     app.add_option("-c,--calibration", calibration, "sensor calibration JSON (needed with frames)");
-    app.add_option("-d,--working-distance", working_distance, "camera to seabed, mm")->check(CLI::Range(50.0, 5000.0));
+    app.add_option("--seabed-hint", seabed_hint,
+                   "camera to seabed along the optical axis, mm (e.g. from the DVL): only decides frames whose stripes fit "
+                   "either laser; the extraction needs no working distance")
+        ->check(CLI::Range(50.0, 5000.0));
     app.add_option("--reference", reference, "folder with the reference material (holds frames/)");
     std::string recording_path;
     app.add_option("-r,--recording", recording_path, "replay a recording (.slvrec), scored against its .slvgt if present");
@@ -258,7 +259,7 @@ int main(int argc, char** argv) {
 
     try {
         if (!recording_path.empty()) {
-            return replay(recording_path, app.count("--working-distance") > 0 ? working_distance : 0.0);
+            return replay(recording_path, seabed_hint);
         }
         std::vector<Job> jobs;
         if (frames.empty()) {
@@ -270,27 +271,21 @@ int main(int argc, char** argv) {
                 return 2;
             }
             for (const auto& f : frames) {
-                jobs.push_back({f, calibration, working_distance, {}});
+                jobs.push_back({f, calibration, seabed_hint, {}});
             }
         }
-        auto extractor = std::make_unique<stripe::StripeExtractor>();
         features::FeatureCheck check;
+        std::unique_ptr<extraction::SensorExtractor> extractor;
+        fs::path configured_for;
         for (const Job& job : jobs) {
-            const optics::SensorGeometry sensor = calibration::read_sensor_geometry(job.calibration);
-            calibration::SurveyGeometry survey;
-            survey.working_distance_mm = job.working_distance_mm;
-            const auto settings = calibration::derive_extraction_settings(sensor, survey);
-            if (!settings) {
-                std::fprintf(stderr, "error: %s: a laser's stripe is outside the image at %.0f mm; check the calibration and --working-distance\n",
-                             job.calibration.c_str(), job.working_distance_mm);
-                return 1;
+            if (!extractor || configured_for != job.calibration) {
+                extractor = std::make_unique<extraction::SensorExtractor>(calibration::read_sensor_geometry(job.calibration));
+                configured_for = job.calibration;
+                const auto& range = extractor->setup().depth_range;
+                std::printf("\n%s: both stripes in the image from %.0f to %.0f mm (the extraction's depth range)\n",
+                            job.calibration.c_str(), range.min_mm, range.max_mm);
             }
-            const auto configured = extractor->configure(*settings);
-            if (!configured.ok) {
-                std::fprintf(stderr, "error: settings derived from %s refused: %s %s\n", job.calibration.c_str(),
-                             configured.field, configured.reason);
-                return 1;
-            }
+            extractor->set_altitude_hint(job.seabed_hint_mm > 0.0 ? std::optional<double>(job.seabed_hint_mm) : std::nullopt);
             const io::GrayImage image = io::read_pgm(job.frame);
             std::printf("\n%s\n", job.frame.c_str());
             const auto start = std::chrono::steady_clock::now();

@@ -18,6 +18,7 @@ using namespace slv::stripe;
 // Every buffer the extractor holds, plus each stage's inputs, prepared by one pass in order.
 struct StageState {
     ExtractionSettings settings{};
+    SheetGeometry geometry{};
     image::ImageView view{};
     std::array<std::uint32_t, image::kMaxHeight> sums{};
     std::array<std::int32_t, image::kMaxHeight> t{};
@@ -40,14 +41,16 @@ void stage_reset_result(StageState& s) {
 
 void stage_row_sums(StageState& s) { sum_rows(s.view, s.sums.data()); }
 
-// Eq. 2 ROI, eq. 3 T, its minima and eq. 4 regions: work on 1024 row sums only.
+// Eq. 2 ROI, eq. 3 T, its minima and eq. 4's attribution to the lasers by the sheet geometry
+// (a few table lookups per peak) and regions: work on 1024 row sums only.
 void stage_rows(StageState& s) {
     const StripeRoi roi = find_stripe_roi(s.sums.data(), s.view.height, s.settings.roi_half_width);
     second_difference(s.sums.data(), s.view.height, roi.rows, s.settings.diff_half_width, s.t.data());
     const auto min_depth = static_cast<std::int32_t>(2U * s.settings.diff_half_width * s.settings.min_peak_excess);
     const std::uint8_t count =
         find_row_peaks(s.t.data(), roi.rows, min_depth, s.settings.min_peak_separation, s.peaks.data(), kMaxRowPeaks);
-    s.regions = find_stripe_regions(s.peaks.data(), count, s.settings);
+    // No depth hint: as extract() right after configure(); a hint is only read for ambiguous frames.
+    s.regions = attribute_peaks(s.peaks.data(), count, s.settings, s.geometry, DepthHint{}).regions;
 }
 
 void stage_histogram(StageState& s) {
@@ -80,16 +83,16 @@ void stage_column_centres(StageState& s) {
     }
 }
 
-// The pipe segment search and the copy of the centres into the frame result.
+// The centres put on the laser's sheet (table lookups), the seabed line and pipe segment search,
+// and the copy of the centres into the frame result.
 void stage_pipe_segment(StageState& s) {
     for (std::size_t k = 0; k < 2; ++k) {
-        const PieceSettings pieces{s.settings.piece_jump,       s.settings.max_column_gap,
-                                   s.settings.min_pipe_offset,  s.settings.min_pipe_columns,
-                                   s.settings.layout.lasers[k].pipe_side,
-                                   std::int32_t{s.regions[k].seabed_peak_row} << 8,
-                                   s.regions[k].has_pipe_peak};
+        const PieceSettings pieces{s.settings.piece_jump,          s.settings.max_column_gap,
+                                   s.settings.min_pipe_columns,    s.settings.seabed_tolerance_mm,
+                                   s.settings.min_pipe_height_mm,  s.settings.min_depth_mm,
+                                   s.settings.max_depth_mm,        s.regions[k].seabed_depth_mm};
         StripeProfile& profile = s.result.stripes[k];
-        find_pipe_segment(s.centres[k], s.view.width, pieces, s.search, profile.column_class);
+        find_pipe_segment(s.centres[k], s.view.width, *s.geometry.lasers[k], pieces, s.search, profile.column_class);
         for (std::uint16_t u = 0; u < s.view.width; ++u) {
             const bool valid = profile.column_class[u] != ColumnClass::None;
             profile.centre_v_q8[u] = valid ? s.centres[k].v_q8[u] : 0;
@@ -115,13 +118,16 @@ const std::array<std::pair<const char*, Stage>, 8> kStages{{
 std::unique_ptr<StageState> prepared_state(const BenchFrame& frame) {
     auto state = std::make_unique<StageState>();
     state->settings = frame.settings;
+    state->geometry = frame.geometry;
     state->view = opencv_reference::image_view(frame.image);
     for (const auto& stage : kStages) {
         stage.second(*state);
     }
     // The stages must see what extract() sees, or their times mean nothing.
     auto extractor = std::make_unique<StripeExtractor>();
-    (void)extractor->configure(frame.settings);
+    if (!extractor->configure(frame.settings, frame.geometry).ok) {
+        throw std::logic_error("settings or sheet geometry refused for " + frame.name);
+    }
     const FrameResult& whole = extractor->extract(state->view);
     for (std::size_t k = 0; k < 2; ++k) {
         const StripeProfile& p = whole.stripes[k];

@@ -68,7 +68,7 @@ void bench_floor(benchmark::State& state, const BenchFrame* frame, bool streamed
 
 void bench_core(benchmark::State& state, const BenchFrame* frame, bool streamed) {
     static auto extractor = std::make_unique<slv::stripe::StripeExtractor>();  // ~150 KiB: not on the stack
-    if (!extractor->configure(frame->settings).ok) {
+    if (!extractor->configure(frame->settings, frame->geometry).ok) {
         state.SkipWithError("settings refused");
         return;
     }
@@ -87,7 +87,7 @@ void bench_opencv(benchmark::State& state, const BenchFrame* frame, int threads,
     cv::setNumThreads(threads);
     slv::opencv_reference::ReferenceResult result;
     for (auto _ : state) {
-        slv::opencv_reference::run_reference_pipeline(source.next(), frame->settings, result);
+        slv::opencv_reference::run_reference_pipeline(source.next(), frame->settings, frame->geometry, result);
         benchmark::DoNotOptimize(result.stripes[0].columns.data());
         benchmark::ClobberMemory();
     }

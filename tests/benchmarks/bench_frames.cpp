@@ -8,23 +8,20 @@
 
 namespace slv::bench {
 
-// The reference frames with the settings the product derives from each frame's calibration.
+// The reference frames with the settings and sheet tables the product derives from each frame's
+// calibration alone (no working distance).
 std::vector<BenchFrame> load_reference_frames() {
     std::vector<BenchFrame> frames;
-    const struct {
-        const char* name;
-        double camera_height_mm;  // camera_pose in the frame's JSON
-    } cases[] = {{"pb_straight_pipe_parallel", 525.0}, {"a_flat_seabed_450", 450.0}, {"d_plate_700", 700.0}};
-    for (const auto& c : cases) {
-        const std::string folder = std::string(SLV_REFERENCE_DIR) + "/frames/" + c.name;
-        calibration::SurveyGeometry survey;
-        survey.working_distance_mm = c.camera_height_mm;
-        const auto settings =
-            calibration::derive_extraction_settings(calibration::read_sensor_geometry(folder + "/frame_0000.json"), survey);
-        if (!settings) {
-            throw std::runtime_error(std::string("no extraction settings derivable for ") + c.name);
+    for (const char* name : {"pb_straight_pipe_parallel", "a_flat_seabed_450", "d_plate_700"}) {
+        const std::string folder = std::string(SLV_REFERENCE_DIR) + "/frames/" + name;
+        std::shared_ptr<const calibration::ExtractionSetup> setup;
+        try {
+            setup = calibration::derive_extraction_setup(calibration::read_sensor_geometry(folder + "/frame_0000.json"));
+        } catch (const std::invalid_argument& e) {
+            throw std::runtime_error(std::string("no extraction setup derivable for ") + name + ": " + e.what());
         }
-        BenchFrame frame{c.name, opencv_reference::read_pgm(folder + "/frame_0000.pgm"), *settings, {}};
+        BenchFrame frame{name, opencv_reference::read_pgm(folder + "/frame_0000.pgm"), setup->settings, setup,
+                         setup->geometry(), {}};
         const std::size_t copies = kStreamBytes / frame.image.total() / 3 + 1;  // three frames share the budget
         for (std::size_t i = 0; i < copies; ++i) {
             frame.stream.push_back(frame.image.clone());

@@ -10,7 +10,7 @@
 
 #include "reference_frame.hpp"
 #include "slv/calibration/calibration_file.hpp"
-#include "slv/calibration/extraction_settings.hpp"
+#include "slv/extraction/sensor_extractor.hpp"
 #include "slv/reconstruction/world_points.hpp"
 #include "slv/stripe/extractor.hpp"
 #include "slv/triangulation/sensor_triangulator.hpp"
@@ -25,7 +25,7 @@ struct Setup {
     std::vector<float> u, v;
     std::vector<int> laser;
     std::unique_ptr<triangulation::SensorTriangulator> planar, exact, table;
-    std::unique_ptr<stripe::StripeExtractor> extractor = std::make_unique<stripe::StripeExtractor>();
+    std::unique_ptr<extraction::SensorExtractor> extractor;
 };
 
 const Setup& setup() {
@@ -42,10 +42,8 @@ const Setup& setup() {
         x->planar = std::make_unique<triangulation::SensorTriangulator>(x->calibration, triangulation::SheetModelKind::Planar);
         x->exact = std::make_unique<triangulation::SensorTriangulator>(x->calibration, triangulation::SheetModelKind::Exact);
         x->table = std::make_unique<triangulation::SensorTriangulator>(x->calibration, triangulation::SheetModelKind::Table);
-        calibration::SurveyGeometry survey;
-        survey.working_distance_mm = x->frame.T_world_cam[2][3];
-        const auto settings = calibration::derive_extraction_settings(x->frame.geometry, survey);
-        if (!settings || !x->extractor->configure(*settings).ok) throw std::runtime_error("no extraction settings");
+        // From the frame's calibration alone (throws std::invalid_argument saying why it cannot).
+        x->extractor = std::make_unique<extraction::SensorExtractor>(x->frame.geometry);
         return x;
     }();
     return *s;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <string>
 
@@ -268,5 +269,13 @@ TEST_CASE("The default sensor's stripes are in the image at the 45 cm working di
         CHECK(*row > 0.0);
         CHECK(*row < 1023.0);
     }
-    CHECK(derive_extraction_settings(cal.geometry, SurveyGeometry{}).has_value());
+    // The extraction is set up from the calibration alone, over a depth range that holds 45 cm.
+    std::unique_ptr<ExtractionSetup> setup;
+    REQUIRE_NOTHROW(setup = derive_extraction_setup(cal.geometry));
+    REQUIRE(setup != nullptr);
+    CHECK(setup->depth_range.min_mm < 450.0);
+    CHECK(setup->depth_range.max_mm > 450.0);
+    CHECK(setup->settings.min_depth_mm < 450);
+    CHECK(setup->settings.max_depth_mm > 450);
+    CHECK(slv::stripe::check_geometry(setup->geometry(), setup->settings) == slv::stripe::GeometryProblem::None);
 }

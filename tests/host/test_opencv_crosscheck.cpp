@@ -16,6 +16,8 @@
 
 #include "opencv_pipeline.hpp"
 #include "pgm_mat.hpp"
+#include "slv/calibration/extraction_settings.hpp"
+#include "slv/calibration/sensor_json.hpp"
 #include "slv/stripe/extractor.hpp"
 
 namespace {
@@ -26,8 +28,8 @@ using slv::stripe::ColumnClass;
 using slv::stripe::ColumnState;
 using slv::stripe::ExtractionSettings;
 using slv::stripe::FrameResult;
-using slv::stripe::PipeSide;
 using slv::stripe::RunComponents;
+using slv::stripe::SheetGeometry;
 using slv::stripe::StripeExtractor;
 using slv::stripe::StripeProfile;
 
@@ -37,20 +39,26 @@ struct FrameCase {
     std::string name;
     cv::Mat image;
     ExtractionSettings settings;
+    SheetGeometry geometry;  // the sheet tables of the frame's calibration (kept alive by setup_for)
 };
 
-ExtractionSettings settings_for(const std::string& folder) {
-    ExtractionSettings settings{};
-    if (folder != "pb_straight_pipe_parallel") {  // the converging mounting
-        settings.layout.lasers[0] = {PipeSide::Above, 340};
-        settings.layout.lasers[1] = {PipeSide::Below, 680};
+// The settings and sheet tables the product derives from a reference folder's calibration alone.
+const slv::calibration::ExtractionSetup& setup_for(const std::string& folder) {
+    static std::map<std::string, std::unique_ptr<slv::calibration::ExtractionSetup>> setups;
+    auto& setup = setups[folder];
+    if (!setup) {
+        setup = slv::calibration::derive_extraction_setup(
+            slv::calibration::read_sensor_geometry(kFrames + folder + "/frame_0000.json"));
     }
-    return settings;
+    return *setup;
 }
 
-// Callers keep the extractor (~150 KiB) on the heap, not the stack.
+// Callers keep the extractor (~150 KiB) on the heap, not the stack. configure() forgets the
+// previous frames, so the core has no depth hint, as the reference (attribute_peaks without one).
 const FrameResult& extract_with_core(const FrameCase& c, StripeExtractor& extractor) {
-    REQUIRE(extractor.configure(c.settings).ok);
+    const slv::stripe::SettingsCheck check = extractor.configure(c.settings, c.geometry);
+    INFO(check.field << ": " << check.reason);
+    REQUIRE(check.ok);
     return extractor.extract(slv::opencv_reference::image_view(c.image));
 }
 
@@ -89,9 +97,9 @@ cv::Mat with_bright_blobs(const cv::Mat& frame, std::uint32_t seed) {
 
 // Vertical bars across the found stripes: short ones (20 rows) bend the centre, long ones (45 rows,
 // above max_stripe_thickness) make Thick columns.
-cv::Mat with_vertical_bars(const cv::Mat& frame, const ExtractionSettings& settings) {
+cv::Mat with_vertical_bars(const cv::Mat& frame, const ExtractionSettings& settings, const SheetGeometry& geometry) {
     auto extractor = std::make_unique<StripeExtractor>();
-    REQUIRE(extractor->configure(settings).ok);
+    REQUIRE(extractor->configure(settings, geometry).ok);
     const FrameResult& result = extractor->extract(slv::opencv_reference::image_view(frame));
     cv::Mat out = frame.clone();
     int height = 20;
@@ -127,17 +135,20 @@ const std::vector<FrameCase>& frame_cases() {
     static const std::vector<FrameCase> cases = [] {
         std::vector<FrameCase> all;
         for (const std::string folder : {"pb_straight_pipe_parallel", "a_flat_seabed_450", "d_plate_700"}) {
-            const ExtractionSettings settings = settings_for(folder);
+            const slv::calibration::ExtractionSetup& setup = setup_for(folder);
+            const ExtractionSettings& settings = setup.settings;
+            const SheetGeometry geometry = setup.geometry();
             const cv::Mat noisy = slv::opencv_reference::read_pgm(kFrames + folder + "/frame_0000.pgm");
             const cv::Mat clean = slv::opencv_reference::read_pgm(kFrames + folder + "/frame_0000_clean.pgm");
-            all.push_back({folder + "/noisy", noisy, settings});
-            all.push_back({folder + "/clean", clean, settings});
-            all.push_back({folder + "/noisy+blobs", with_bright_blobs(noisy, 7), settings});
-            all.push_back({folder + "/clean+noise6", with_noise(clean, 6.0, 11), settings});
-            all.push_back({folder + "/noisy+noise12", with_noise(noisy, 12.0, 13), settings});
-            all.push_back({folder + "/noisy+bars", with_vertical_bars(noisy, settings), settings});
-            all.push_back({folder + "/noisy*0.75+30", with_gain_and_offset(noisy), settings});
-            all.push_back({folder + "/noisy, columns 600-605 up 40", with_columns_shifted_up(noisy, 600, 6, 40), settings});
+            all.push_back({folder + "/noisy", noisy, settings, geometry});
+            all.push_back({folder + "/clean", clean, settings, geometry});
+            all.push_back({folder + "/noisy+blobs", with_bright_blobs(noisy, 7), settings, geometry});
+            all.push_back({folder + "/clean+noise6", with_noise(clean, 6.0, 11), settings, geometry});
+            all.push_back({folder + "/noisy+noise12", with_noise(noisy, 12.0, 13), settings, geometry});
+            all.push_back({folder + "/noisy+bars", with_vertical_bars(noisy, settings, geometry), settings, geometry});
+            all.push_back({folder + "/noisy*0.75+30", with_gain_and_offset(noisy), settings, geometry});
+            all.push_back({folder + "/noisy, columns 600-605 up 40", with_columns_shifted_up(noisy, 600, 6, 40), settings,
+                           geometry});
         }
         return all;
     }();
@@ -146,7 +157,7 @@ const std::vector<FrameCase>& frame_cases() {
 
 ReferenceResult run_reference(const FrameCase& c) {
     ReferenceResult result;
-    slv::opencv_reference::run_reference_pipeline(c.image, c.settings, result);
+    slv::opencv_reference::run_reference_pipeline(c.image, c.settings, c.geometry, result);
     return result;
 }
 
@@ -236,7 +247,7 @@ cv::Mat region_of(const FrameCase& c, const StripeProfile& stripe) {
 
 }  // namespace
 
-TEST_CASE("Eq. 2 and eq. 3: the core's row sums, ROI, T and regions equal OpenCV's", "[opencv][crosscheck]") {
+TEST_CASE("Eq. 2 to eq. 4: the core's row sums, ROI, T, attribution and regions equal OpenCV's", "[opencv][crosscheck]") {
     auto extractor = std::make_unique<StripeExtractor>();
     for (const FrameCase& c : frame_cases()) {
         INFO("frame " << c.name);
@@ -259,12 +270,24 @@ TEST_CASE("Eq. 2 and eq. 3: the core's row sums, ROI, T and regions equal OpenCV
         for (std::size_t i = 0; i < reference.peaks.size(); ++i) {
             CHECK(core.peak_rows[i] == reference.peaks[i].row);
         }
+        // Eq. 4 by the sheet geometry: the same attribution of every peak, decided by the sheets alone.
+        CHECK(core.attribution == reference.attribution.status);
+        CHECK(core.attribution == slv::stripe::Attribution::Unique);
+        CHECK(core.unattributed_peaks == reference.attribution.unattributed_peaks);
+        CHECK(core.contested_peaks == reference.attribution.contested_peaks);
+        for (std::size_t i = 0; i < reference.peaks.size(); ++i) {
+            INFO("peak " << i << " at row " << reference.peaks[i].row);
+            CHECK(core.peak_laser[i] == reference.attribution.laser_of_peak[i]);
+        }
         for (std::size_t laser = 0; laser < 2; ++laser) {
             const StripeProfile& s = core.stripes[laser];
             const ReferenceStripe& r = reference.stripes[laser];
+            INFO("laser " << laser + 1);
             CHECK(r.region_found);
             CHECK(s.region_top == r.top);
             CHECK(s.region_bottom == r.bottom);
+            CHECK(s.seabed_peak_row == reference.attribution.regions[laser].seabed_peak_row);
+            CHECK(s.seabed_peak_depth_mm == reference.attribution.regions[laser].seabed_depth_mm);
         }
     }
 }
@@ -496,6 +519,10 @@ TEST_CASE("Components: RunComponents areas equal connectedComponentsWithStats (8
 
 TEST_CASE("Centres: the core is within 1/64 px of the double-precision centre, in the same columns",
           "[opencv][centres]") {
+    // The core keeps a centre only where its laser's sheet is imaged within the depth range (the
+    // reference marks these too: on_sheet), and drops whole pieces that lie behind the seabed line
+    // (counted in pieces_behind_seabed; the reference does not restate the seabed fit): a column
+    // valid in the reference and not in the core is allowed only in a stripe with such a piece.
     auto extractor = std::make_unique<StripeExtractor>();
     for (const FrameCase& c : frame_cases()) {
         const FrameResult& core = extract_with_core(c, *extractor);
@@ -508,11 +535,16 @@ TEST_CASE("Centres: the core is within 1/64 px of the double-precision centre, i
             REQUIRE(r.columns.size() == static_cast<std::size_t>(c.image.cols));
             std::ostringstream mismatches;
             int mismatch_count = 0;
+            int behind_seabed = 0;  // on the sheet in the reference, dropped by the core's seabed fit
             int valid = 0;
             double worst = 0.0;
             for (std::size_t u = 0; u < r.columns.size(); ++u) {
                 const bool core_valid = s.column_class[u] != ColumnClass::None;
-                const bool reference_valid = r.columns[u].state == ColumnState::Valid;
+                const bool reference_valid = r.columns[u].state == ColumnState::Valid && r.columns[u].on_sheet;
+                if (!core_valid && reference_valid && s.pieces_behind_seabed > 0) {
+                    ++behind_seabed;
+                    continue;
+                }
                 if (core_valid != reference_valid) {
                     if (mismatch_count++ < 10) {
                         mismatches << " u=" << u << (core_valid ? " (core only)" : " (OpenCV only)");
@@ -533,9 +565,13 @@ TEST_CASE("Centres: the core is within 1/64 px of the double-precision centre, i
                 }
             }
             INFO("columns that disagree:" << mismatches.str());
-            INFO("valid columns " << valid << ", largest centre difference " << worst << " px");
+            INFO("valid columns " << valid << ", largest centre difference " << worst << " px; off the sheet: core "
+                                  << s.columns_off_sheet << ", OpenCV " << r.columns_off_sheet << "; "
+                                  << int{s.pieces_behind_seabed} << " pieces (" << behind_seabed
+                                  << " columns) behind the seabed");
             CHECK(mismatch_count == 0);
             CHECK(s.valid_columns == valid);
+            CHECK(s.columns_off_sheet == r.columns_off_sheet);
             CHECK(valid > 0);
         }
     }

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "slv/stripe/stripe_regions.hpp"
+#include "slv/triangulation/compact_sheet_table.hpp"
 
 namespace slv::opencv_reference {
 namespace {
@@ -162,8 +163,29 @@ void column_centres(const cv::Mat& region, const stripe::ExtractionSettings& set
     }
 }
 
+// Whether each Valid centre lies where the laser's sheet is imaged at a depth within the range:
+// the table has a cell there and 1/z is within [1/max_depth, 1/min_depth] (as the core tests it).
+void mark_on_sheet(const triangulation::CompactSheetTable& sheet, const stripe::ExtractionSettings& settings,
+                   ReferenceStripe& stripe) {
+    const std::int64_t w_near = (std::int64_t{1} << 36) / settings.min_depth_mm;
+    const std::int64_t w_far = (std::int64_t{1} << 36) / settings.max_depth_mm;
+    stripe.columns_off_sheet = 0;
+    for (std::size_t u = 0; u < stripe.columns.size(); ++u) {
+        ReferenceColumn& column = stripe.columns[u];
+        if (column.state != stripe::ColumnState::Valid) {
+            continue;
+        }
+        triangulation::SheetCoordinates c{};
+        const auto u_q8 = static_cast<std::int32_t>(u << 8);
+        const auto v_q8 = static_cast<std::int32_t>(std::lround(column.centre_v * 256.0));
+        column.on_sheet = triangulation::lookup_sheet(sheet, u_q8, v_q8, c) == triangulation::CompactLookupStatus::Ok &&
+                          c.w_q36 <= w_near && c.w_q36 >= w_far;
+        stripe.columns_off_sheet += column.on_sheet ? 0 : 1;
+    }
+}
+
 void extract_stripe(const cv::Mat& frame, const stripe::StripeRegion& found, const stripe::ExtractionSettings& settings,
-                    ReferenceStripe& stripe) {
+                    const triangulation::CompactSheetTable& sheet, ReferenceStripe& stripe) {
     cv::Mat labels = stripe.labels;  // keeps its buffer from frame to frame
     stripe = ReferenceStripe{};
     stripe.labels = labels;
@@ -194,6 +216,7 @@ void extract_stripe(const cv::Mat& frame, const stripe::StripeRegion& found, con
     stripe.low = low_threshold(stripe.background_mean, stripe.otsu, settings.low_threshold_q8);
     label_components(region, settings, stripe);
     column_centres(region, settings, stripe);
+    mark_on_sheet(sheet, settings, stripe);
 }
 
 }  // namespace
@@ -236,16 +259,17 @@ int low_threshold(int background, int otsu, int low_threshold_q8) {
 }
 
 void run_reference_pipeline(const cv::Mat& frame, const stripe::ExtractionSettings& settings,
-                            ReferenceResult& result) {
+                            const stripe::SheetGeometry& geometry, ReferenceResult& result) {
     CV_Assert(frame.type() == CV_8UC1 && !frame.empty());
+    CV_Assert(geometry.lasers[0] != nullptr && geometry.lasers[1] != nullptr);  // checked once, by the caller
     cv::reduce(frame, result.row_sums, 1, cv::REDUCE_SUM, CV_64F);
     find_roi(settings, result);
     second_difference(settings, result);
     find_peaks(settings, result);
-    const std::array<stripe::StripeRegion, 2> regions =
-        stripe::find_stripe_regions(result.peaks.data(), static_cast<std::uint8_t>(result.peaks.size()), settings);
+    result.attribution = stripe::attribute_peaks(result.peaks.data(), static_cast<std::uint8_t>(result.peaks.size()),
+                                                 settings, geometry, stripe::DepthHint{});
     for (std::size_t laser = 0; laser < 2; ++laser) {
-        extract_stripe(frame, regions[laser], settings, result.stripes[laser]);
+        extract_stripe(frame, result.attribution.regions[laser], settings, *geometry.lasers[laser], result.stripes[laser]);
     }
 }
 

@@ -4,8 +4,10 @@
 // written with OpenCV and double precision, apart from the fixed-point core in shared/. It is
 // the cross-check reference for the core and the OpenCV baseline of the benchmark.
 //
-// Shared with the core: only the settings type, the ColumnState names and find_stripe_regions
-// (eq. 4's grouping of the minima of T into two stripes: integer bookkeeping, no image processing).
+// Shared with the core: only the settings type, the ColumnState names, attribute_peaks (eq. 4's
+// attribution of the minima of T to the two lasers by the calibration's sheet geometry: integer
+// bookkeeping, no image processing) and the compact sheet tables' lookup, which tells whether a
+// centre lies where its laser's sheet is imaged within the depth range (the core drops the others).
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -15,6 +17,8 @@
 #include "slv/stripe/column_centres.hpp"
 #include "slv/stripe/row_peaks.hpp"
 #include "slv/stripe/settings.hpp"
+#include "slv/stripe/sheet_geometry.hpp"
+#include "slv/stripe/stripe_regions.hpp"
 
 namespace slv::opencv_reference {
 
@@ -28,6 +32,8 @@ struct ReferenceColumn {
     stripe::ColumnState state = stripe::ColumnState::Empty;
     double centre_v = 0.0;  // gray-gravity row of the centre where Valid
     int peak = 0;           // brightest gray value of the cross-section (0 where Empty)
+    // Where Valid: the centre lies where this laser's sheet is imaged within the depth range.
+    bool on_sheet = false;
 };
 
 struct ReferenceStripe {
@@ -44,6 +50,7 @@ struct ReferenceStripe {
     cv::Mat labels;          // CV_32S, region-sized, from connectedComponentsWithStats (0 = background)
     std::vector<ReferenceComponent> components;  // index = label - 1
     std::vector<ReferenceColumn> columns;        // one per image column (empty if !has_contrast)
+    int columns_off_sheet = 0;  // Valid columns whose centre is not on this laser's sheet
 };
 
 struct ReferenceResult {
@@ -53,13 +60,15 @@ struct ReferenceResult {
     int roi_bottom = 0;
     cv::Mat second_difference;  // CV_64F, height x 1: eq. 3's T; 0 where the window leaves the image or the ROI
     std::vector<stripe::RowPeak> peaks;  // minima of T, sorted by row
+    stripe::PeakAttribution attribution;  // attribute_peaks with no depth hint
     std::array<ReferenceStripe, 2> stripes;  // [0] laser 1, [1] laser 2
 };
 
-// Runs the whole reference on an 8-bit single-channel frame. `result` is reused between calls so
-// the benchmark does not time allocation of buffers OpenCV can keep.
+// Runs the whole reference on an 8-bit single-channel frame, with the core's sheet geometry (the
+// caller keeps the tables alive). `result` is reused between calls so the benchmark does not time
+// allocation of buffers OpenCV can keep.
 void run_reference_pipeline(const cv::Mat& frame, const stripe::ExtractionSettings& settings,
-                            ReferenceResult& result);
+                            const stripe::SheetGeometry& geometry, ReferenceResult& result);
 
 // Pieces of the pipeline, exposed for the cross-check tests.
 // Rows 0, step, 2 step, ... of `image` as a strided view (no copy): the rows Otsu's histogram samples.

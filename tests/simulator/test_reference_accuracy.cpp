@@ -12,10 +12,9 @@
 #include "cloud_metrics.hpp"
 #include "reference_frame.hpp"
 #include "slv/calibration/calibration_file.hpp"
-#include "slv/calibration/extraction_settings.hpp"
+#include "slv/extraction/sensor_extractor.hpp"
 #include "slv/sim/render/frame_renderer.hpp"
 #include "slv/sim/scene/scene_builder.hpp"
-#include "slv/stripe/extractor.hpp"
 #include "slv/triangulation/sensor_triangulator.hpp"
 
 namespace {
@@ -38,13 +37,9 @@ struct Measures {
 
 Measures measure(const io::GrayImage& image, const TruthByColumn& truth, const test::ReferenceFrame& frame,
                  const triangulation::SensorTriangulator& triangulator) {
-    calibration::SurveyGeometry survey;
-    survey.working_distance_mm = frame.T_world_cam[2][3];
-    const auto settings = calibration::derive_extraction_settings(frame.geometry, survey);
-    REQUIRE(settings.has_value());
-    auto extractor = std::make_unique<stripe::StripeExtractor>();
-    REQUIRE(extractor->configure(*settings).ok);
-    const auto& result = extractor->extract(image::ImageView{image.pixels.data(), static_cast<std::uint16_t>(image.width),
+    // From the frame's calibration alone: the extraction is never told where the seabed is.
+    extraction::SensorExtractor extractor(frame.geometry);
+    const auto& result = extractor.extract(image::ImageView{image.pixels.data(), static_cast<std::uint16_t>(image.width),
                                                              static_cast<std::uint16_t>(image.height),
                                                              static_cast<std::uint16_t>(image.width)});
     Measures m;

@@ -10,12 +10,11 @@
 #include <memory>
 
 #include "slv/calibration/calibration_file.hpp"
-#include "slv/calibration/extraction_settings.hpp"
+#include "slv/extraction/sensor_extractor.hpp"
 #include "slv/recording/recording_reader.hpp"
 #include "slv/sim/render/frame_renderer.hpp"
 #include "slv/sim/scene/scene_builder.hpp"
 #include "slv/sim/survey/survey_runner.hpp"
-#include "slv/stripe/extractor.hpp"
 #include "temp_dir.hpp"
 
 using namespace slv;
@@ -107,14 +106,12 @@ TEST_CASE("survey: noise-free flat target, extraction within 0.1 px of the simul
     parameters.image.exposure_s = calibration.exposure_s;
     const sim::render::RenderedFrame frame = sim::render::render_frame(calibration.geometry, scene, T_world_cam, parameters, 3);
 
-    calibration::SurveyGeometry survey;
-    survey.working_distance_mm = 450.0;
-    const auto settings = calibration::derive_extraction_settings(calibration.geometry, survey);
-    REQUIRE(settings.has_value());
-    auto extractor = std::make_unique<stripe::StripeExtractor>();
-    REQUIRE(extractor->configure(*settings).ok);
-    const stripe::FrameResult& r = extractor->extract(frame.clean.view());
+    // The extraction from the calibration alone: it is not told the camera's height.
+    extraction::SensorExtractor extractor(calibration);
+    const stripe::FrameResult& r = extractor.extract(frame.clean.view());
+    INFO(stripe::describe(r.status) << ", " << stripe::describe(r.attribution));
     REQUIRE(r.status == stripe::FrameStatus::PipeNotInView);
+    REQUIRE(r.attribution == stripe::Attribution::Unique);
     int compared = 0;
     double worst = 0.0;
     for (const auto& g : frame.ground_truth) {

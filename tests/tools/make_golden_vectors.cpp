@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "../unit/golden_io.hpp"
+#include "../unit/linear_sheet.hpp"
 #include "pgm.hpp"
 #include "reference_frame.hpp"
 #include "slv/calibration/calibration_file.hpp"
@@ -26,7 +27,14 @@ namespace {
 struct SyntheticCase {
     std::string name;
     std::function<void(test::SyntheticFrameParams&, stripe::ExtractionSettings&)> setup;
+    std::string geometry = "linear";  // the synthetic frames' sheet geometry (tests/unit/linear_sheet.hpp)
 };
+
+// The linear test geometry of a 640 x 480 sensor with one stripe moving up and one down on a
+// nearer surface: laser 1 at 290 + 20000 / z, laser 2 at 190 - 20000 / z (rows 330 and 150 at 500 mm).
+test::LinearSheetModel small_opposed_model() {
+    return test::LinearSheetModel{640, 480, 1250, 320, 300, 1200, {{290, 20000}, {190, -20000}}};
+}
 
 // The generator's stripe 0 is the upper one (laser 2's place in the default layout), stripe 1 laser 1's.
 std::vector<SyntheticCase> synthetic_cases() {
@@ -84,27 +92,41 @@ std::vector<SyntheticCase> synthetic_cases() {
                  st.pipe.arc_height_px = 8;
              }
              p.stripes[1].pipe.direction = test::PipeDirection::TowardsLargerV;
-             s.image_width = 640;
-             s.image_height = 480;
-             s.max_pipe_offset = 60;
              s.region_half_width = 30;
-             s.layout.lasers[0] = stripe::LaserStripeLayout{stripe::PipeSide::Below, 330};
-             s.layout.lasers[1] = stripe::LaserStripeLayout{stripe::PipeSide::Above, 150};
-         }},
+         },
+         "small_opposed"},
     };
 }
 
-void write_expected(const fs::path& path, const std::string& frame_ref, const stripe::ExtractionSettings& settings,
+// Writes the two tables of a sheet geometry as <stem>_laser1.table / _laser2.table; returns the
+// "tables" line's file names.
+std::string write_tables(const fs::path& golden, const std::string& stem, const triangulation::CompactSheetTable& t1,
+                         const triangulation::CompactSheetTable& t2) {
+    std::string names;
+    int laser = 1;
+    for (const auto* t : {&t1, &t2}) {
+        const auto bytes = triangulation::serialise(*t);
+        const std::string name = stem + "_laser" + std::to_string(laser++) + ".table";
+        std::ofstream(golden / name, std::ios::binary)
+            .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+        names += (names.empty() ? "" : " ") + name;
+    }
+    return names;
+}
+
+void write_expected(const fs::path& path, const std::string& frame_ref, const std::string& tables,
+                    const stripe::ExtractionSettings& settings, const stripe::SheetGeometry& geometry,
                     const image::ImageView& view) {
     auto extractor = std::make_unique<stripe::StripeExtractor>();
-    const auto check = extractor->configure(settings);
+    const auto check = extractor->configure(settings, geometry);
     if (!check.ok) {
         throw std::runtime_error(std::string("settings refused: ") + check.field + ": " + check.reason);
     }
     const stripe::FrameResult& r = extractor->extract(view);
     std::ofstream out(path, std::ios::binary);
-    out << "# slv golden vector 1: settings and the expected extraction result\n";
+    out << "# slv golden vector 2: settings, sheet tables and the expected extraction result\n";
     out << "frame " << frame_ref << "\n";
+    out << "tables " << tables << "\n";
     out << test::golden::format_settings(settings) << test::golden::format_result(r, view.width);
     std::printf("%-40s %s\n", path.filename().c_str(), stripe::describe(r.status));
 }
@@ -119,28 +141,33 @@ int main(int argc, char** argv) {
     const fs::path golden = argv[1];
     const fs::path reference = argv[2];
     std::ofstream manifest(golden / "manifest.txt", std::ios::binary);
+    const auto linear = std::make_unique<test::LinearSheetGeometry>();
+    const auto small_opposed = std::make_unique<test::LinearSheetGeometry>(small_opposed_model());
+    const std::string linear_tables = write_tables(golden, "sheets_linear", linear->table(0), linear->table(1));
+    const std::string small_tables = write_tables(golden, "sheets_small_opposed", small_opposed->table(0), small_opposed->table(1));
     for (const auto& c : synthetic_cases()) {
+        const test::LinearSheetGeometry& g = c.geometry == "linear" ? *linear : *small_opposed;
         test::SyntheticFrameParams params;
-        stripe::ExtractionSettings settings;
+        stripe::ExtractionSettings settings = g.settings();
         c.setup(params, settings);
-        const test::SyntheticFrame frame = test::generate_synthetic_frame(params);
-        test::write_pgm(golden / (c.name + ".pgm"), frame.image);
-        write_expected(golden / (c.name + ".expected"), "golden:" + c.name + ".pgm", settings, frame.image.view());
+        // A stored frame is kept (its bytes are the golden input); delete it to generate it anew.
+        const fs::path frame_path = golden / (c.name + ".pgm");
+        if (!fs::exists(frame_path)) test::write_pgm(frame_path, test::generate_synthetic_frame(params).image);
+        test::golden::Frame frame;
+        if (!test::golden::read_pgm(frame_path.string(), frame)) throw std::runtime_error("cannot read " + frame_path.string());
+        write_expected(golden / (c.name + ".expected"), "golden:" + c.name + ".pgm",
+                       c.geometry == "linear" ? linear_tables : small_tables, settings, g.geometry(), frame.view());
         manifest << c.name << "\n";
     }
     for (const char* name : {"pb_straight_pipe_parallel", "a_flat_seabed_450", "d_plate_700"}) {
         const test::ReferenceFrame frame = test::load_reference_frame(reference / "frames" / name);
-        calibration::SurveyGeometry survey;
-        survey.working_distance_mm = frame.T_world_cam[2][3];
-        const auto settings = calibration::derive_extraction_settings(frame.geometry, survey);
-        if (!settings) {
-            std::fprintf(stderr, "%s: no settings derivable\n", name);
-            return 1;
-        }
+        // The calibration alone: no working distance.
+        const auto setup = calibration::derive_extraction_setup(frame.geometry);
+        const std::string tables = write_tables(golden, std::string("sheets_") + name, setup->tables[0], setup->tables[1]);
         for (const bool clean : {false, true}) {
             const std::string file = std::string("frames/") + name + (clean ? "/frame_0000_clean.pgm" : "/frame_0000.pgm");
             const std::string case_name = std::string("reference_") + name + (clean ? "_clean" : "_noisy");
-            write_expected(golden / (case_name + ".expected"), "reference:" + file, *settings,
+            write_expected(golden / (case_name + ".expected"), "reference:" + file, tables, setup->settings, setup->geometry(),
                            (clean ? frame.image_clean : frame.image).view());
             manifest << case_name << "\n";
         }

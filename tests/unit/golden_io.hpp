@@ -65,20 +65,18 @@ inline void append(std::string& out, const char* format, long a = 0, long b = 0,
 // Every setting, one "setting <name> <value>" line each, in a fixed order.
 #define SLV_GOLDEN_SETTINGS(X)                                                                      \
     X(image_width) X(image_height) X(roi_half_width) X(diff_half_width) X(region_half_width)        \
-    X(min_peak_separation) X(min_peak_excess) X(max_pipe_offset) X(min_contrast) X(otsu_row_step)     \
-    X(low_threshold_q8)                                                                            \
+    X(min_peak_separation) X(min_peak_excess) X(min_depth_mm) X(max_depth_mm) X(max_seabed_step_mm)  \
+    X(max_pipe_height_mm) X(ambiguity_ratio_q8) X(hint_tolerance_mm) X(hint_max_age_frames)           \
+    X(min_contrast) X(otsu_row_step) X(low_threshold_q8)                                           \
     X(min_blob_area) X(max_stripe_thickness) X(centre_fringe) X(piece_jump) X(max_column_gap)        \
-    X(min_pipe_offset) X(min_pipe_columns)
+    X(min_pipe_columns) X(seabed_tolerance_mm) X(min_pipe_height_mm)
+inline constexpr int kGoldenSettingCount = 25;
 
 inline std::string format_settings(const stripe::ExtractionSettings& s) {
     std::string out;
 #define SLV_FORMAT_SETTING(name) append(out, "setting " #name " %ld\n", static_cast<long>(s.name));
     SLV_GOLDEN_SETTINGS(SLV_FORMAT_SETTING)
 #undef SLV_FORMAT_SETTING
-    for (long laser = 0; laser < 2; ++laser) {
-        const auto& l = s.layout.lasers[static_cast<std::size_t>(laser)];
-        append(out, "layout %ld %ld %ld\n", laser, l.pipe_side == stripe::PipeSide::Above ? 0L : 1L, l.nominal_row);
-    }
     return out;
 }
 
@@ -93,9 +91,6 @@ inline bool parse_settings(const std::string& text, stripe::ExtractionSettings& 
         start = end + 1;
         char name[64];
         long value = 0;
-        long laser = 0;
-        long side = 0;
-        long row = 0;
         if (std::sscanf(line.c_str(), "setting %63s %ld", name, &value) == 2) {
 #define SLV_PARSE_SETTING(field)                                 \
     if (std::strcmp(name, #field) == 0) {                        \
@@ -104,15 +99,35 @@ inline bool parse_settings(const std::string& text, stripe::ExtractionSettings& 
     }
             SLV_GOLDEN_SETTINGS(SLV_PARSE_SETTING)
 #undef SLV_PARSE_SETTING
-        } else if (std::sscanf(line.c_str(), "layout %ld %ld %ld", &laser, &side, &row) == 3 && laser >= 0 &&
-                   laser < 2) {
-            s.layout.lasers[static_cast<std::size_t>(laser)] =
-                stripe::LaserStripeLayout{side == 0 ? stripe::PipeSide::Above : stripe::PipeSide::Below,
-                                          static_cast<std::uint16_t>(row)};
-            ++found;
         }
     }
-    return found == 18 + 2;
+    return found == kGoldenSettingCount;
+}
+
+// The names of the two sheet-table files after "tables " (golden-folder file names).
+inline bool parse_tables(const std::string& text, std::string& laser1, std::string& laser2) {
+    const std::size_t at = text.find("\ntables ");
+    if (at == std::string::npos) {
+        return false;
+    }
+    char a[128];
+    char b[128];
+    if (std::sscanf(text.c_str() + at + 1, "tables %127s %127s", a, b) != 2) {
+        return false;
+    }
+    laser1 = a;
+    laser2 = b;
+    return true;
+}
+
+// Reads a stored compact sheet table (the device's format) and checks it.
+inline bool read_table(const std::string& path, triangulation::CompactSheetTable& table) {
+    std::string bytes;
+    if (!read_text(path, bytes)) {
+        return false;
+    }
+    return triangulation::load_table(reinterpret_cast<const std::uint8_t*>(bytes.data()), static_cast<unsigned>(bytes.size()),
+                                     table) == triangulation::CompactTableProblem::None;
 }
 
 // The result as text: frame summary, each stripe's summary and every valid column.
@@ -125,6 +140,8 @@ inline std::string format_result(const stripe::FrameResult& r, std::uint16_t wid
         append(out, " %ld", r.peak_rows[i]);
     }
     out += "\n";
+    append(out, "attribution %ld unattributed %ld contested %ld\n", static_cast<long>(r.attribution), r.unattributed_peaks,
+           r.contested_peaks);
     const features::ImagePointQ8 points[5] = {r.boundary.p1l, r.boundary.p1r, r.boundary.p2l, r.boundary.p2r, r.centroid};
     for (const auto& p : points) {
         append(out, "point %ld %ld\n", p.u_q8, p.v_q8);
@@ -137,6 +154,8 @@ inline std::string format_result(const stripe::FrameResult& r, std::uint16_t wid
         append(out, "  threshold %ld background %ld blobs %ld removed %ld\n", s.threshold, s.background, s.blobs_kept,
                s.blobs_removed);
         append(out, "  valid %ld pipe %ld %ld\n", s.valid_columns, s.pipe.first_column, s.pipe.last_column);
+        append(out, "  dropped off_sheet %ld behind_seabed %ld seabed_depth %ld\n", s.columns_off_sheet, s.pieces_behind_seabed,
+               s.seabed_peak_depth_mm);
         for (std::uint16_t u = 0; u < width; ++u) {
             if (s.column_class[u] != stripe::ColumnClass::None) {
                 append(out, "c %ld %ld %ld %ld\n", u, static_cast<long>(s.column_class[u]), s.centre_v_q8[u], s.peak[u]);

@@ -35,6 +35,7 @@ TEST_CASE("golden vectors are reproduced bit for bit", "[golden]") {
     std::size_t start = 0;
     int cases = 0;
     auto extractor = std::make_unique<stripe::StripeExtractor>();
+    auto tables = std::make_unique<triangulation::CompactSheetTable[]>(2);
     while (start < manifest.size()) {
         const std::size_t end = manifest.find('\n', start);
         const std::string name = manifest.substr(start, end - start);
@@ -55,7 +56,12 @@ TEST_CASE("golden vectors are reproduced bit for bit", "[golden]") {
         INFO("frame " << frame_path);
         stripe::ExtractionSettings settings;
         REQUIRE(test::golden::parse_settings(expected, settings));
-        REQUIRE(extractor->configure(settings).ok);
+        std::string table1;
+        std::string table2;
+        REQUIRE(test::golden::parse_tables(expected, table1, table2));
+        REQUIRE(test::golden::read_table(golden_dir + "/" + table1, tables[0]));
+        REQUIRE(test::golden::read_table(golden_dir + "/" + table2, tables[1]));
+        REQUIRE(extractor->configure(settings, stripe::SheetGeometry{{&tables[0], &tables[1]}}).ok);
         test::golden::Frame frame;
         REQUIRE(test::golden::read_pgm(frame_path, frame));
         const std::string actual = test::golden::format_result(extractor->extract(frame.view()), frame.width);

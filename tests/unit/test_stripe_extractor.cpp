@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "frame_painter.hpp"
+#include "linear_sheet.hpp"
 #include "slv/stripe/extractor.hpp"
 
 using namespace slv::stripe;
@@ -16,14 +17,17 @@ constexpr std::int32_t kSeabed1 = 180;  // laser 1's stripe row on the seabed
 constexpr std::int32_t kSeabed2 = 60;   // laser 2's
 constexpr std::int32_t kRaise = 20;     // rows a pipe lifts the stripe
 
+// A quarter-size pinhole sensor: both seabed stripes at 500 mm (rows 180 and 60); the raised rows
+// are 143 mm (laser 1) and 53 mm (laser 2) above the seabed.
+const slv::test::LinearSheetGeometry& small_geometry() {
+    static const slv::test::LinearSheetGeometry g(
+        slv::test::LinearSheetModel{kWidth, kHeight, 625, 160, 300, 1200, {{230, -25000}, {230, -85000}}});
+    return g;
+}
+
 ExtractionSettings small_frame_settings() {
-    ExtractionSettings s;
-    s.image_width = kWidth;
-    s.image_height = kHeight;
+    ExtractionSettings s = small_geometry().settings();
     s.region_half_width = 30;
-    s.max_pipe_offset = 60;
-    s.layout.lasers[0] = LaserStripeLayout{PipeSide::Above, kSeabed1};
-    s.layout.lasers[1] = LaserStripeLayout{PipeSide::Above, kSeabed2};
     return s;
 }
 
@@ -47,7 +51,7 @@ void paint_stripe(FramePainter& f, std::int32_t seabed_row, PipeSpan pipe) {
 
 const FrameResult& extract(const FramePainter& f) {
     static StripeExtractor extractor;
-    REQUIRE(extractor.configure(small_frame_settings()).ok);
+    REQUIRE(extractor.configure(small_frame_settings(), small_geometry().geometry()).ok);
     return extractor.extract(f.view());
 }
 
@@ -162,7 +166,7 @@ TEST_CASE("noise and speckle blobs do not move the features", "[stripe][extracto
 TEST_CASE("a frame of the wrong size is refused", "[stripe][extractor]") {
     FramePainter f(kWidth + 2, kHeight, 8);
     static StripeExtractor extractor;
-    REQUIRE(extractor.configure(small_frame_settings()).ok);
+    REQUIRE(extractor.configure(small_frame_settings(), small_geometry().geometry()).ok);
     REQUIRE(extractor.extract(f.view()).status == FrameStatus::FrameMismatch);
     REQUIRE(extractor.extract(slv::image::ImageView{}).status == FrameStatus::FrameMismatch);
 }

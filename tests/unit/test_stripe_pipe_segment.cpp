@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "linear_sheet.hpp"
 #include "slv/stripe/pipe_segment.hpp"
 
 using namespace slv::stripe;
@@ -22,11 +23,21 @@ struct Case {
     }
 };
 
-PieceSettings settings_above(std::int32_t seabed_row) {
+// Laser 1 of the test geometry: row 870 - 100000 / z. Row 670 is the seabed at 500 mm; the rows
+// 630 and 632 are 83 and 80 mm above it.
+const slv::triangulation::CompactSheetTable& sheet() {
+    static const slv::test::LinearSheetGeometry g;
+    return g.table(0);
+}
+
+// The row (Q8) of laser 1's light on a point at depth z.
+std::int32_t row_q8_at_depth(double z) { return static_cast<std::int32_t>((870.0 - 100000.0 / z) * 256.0 + 0.5); }
+
+PieceSettings settings_for(std::int32_t seabed_row) {
     PieceSettings s;
-    s.seabed_row_q8 = seabed_row * 256;
-    s.pipe_side = PipeSide::Above;
-    s.pipe_expected = true;
+    s.min_depth_mm = 300;
+    s.max_depth_mm = 1200;
+    s.seabed_depth_mm = 100000 / (870 - seabed_row);
     return s;
 }
 
@@ -34,10 +45,10 @@ PieceSettings settings_above(std::int32_t seabed_row) {
 
 TEST_CASE("a raised segment between two seabed pieces is the pipe", "[stripe][pipe]") {
     auto c = std::make_unique<Case>();
-    c->line(0, 399, 300 * 256);
-    c->line(410, 700, 260 * 256);  // 40 px above, after a 10-column shadow
-    c->line(711, 1279, 300 * 256);
-    find_pipe_segment(c->centres, 1280, settings_above(300), c->search, c->classes);
+    c->line(0, 399, 670 * 256);
+    c->line(410, 700, 630 * 256);  // 40 px above, after a 10-column shadow
+    c->line(711, 1279, 670 * 256);
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     REQUIRE(c->search.status == StripeStatus::PipeFound);
     REQUIRE(c->search.segment.first_column == 410);
     REQUIRE(c->search.segment.last_column == 700);
@@ -49,101 +60,122 @@ TEST_CASE("a raised segment between two seabed pieces is the pipe", "[stripe][pi
 
 TEST_CASE("pipe pieces broken by a gap form one segment; a seabed piece between ends it", "[stripe][pipe]") {
     auto c = std::make_unique<Case>();
-    c->line(0, 299, 300 * 256);
-    c->line(320, 400, 262 * 256);
-    c->line(420, 500, 256 * 256);  // a dropout of 19 columns inside the pipe: a new piece
-    c->line(520, 1279, 300 * 256);
-    find_pipe_segment(c->centres, 1280, settings_above(300), c->search, c->classes);
+    c->line(0, 299, 670 * 256);
+    c->line(320, 400, 632 * 256);
+    c->line(420, 500, 628 * 256);  // a dropout of 19 columns inside the pipe: a new piece
+    c->line(520, 1279, 670 * 256);
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     REQUIRE(c->search.status == StripeStatus::PipeFound);
     REQUIRE(c->search.segment.first_column == 320);
     REQUIRE(c->search.segment.last_column == 500);
 
     c = std::make_unique<Case>();
-    c->line(0, 299, 300 * 256);
-    c->line(320, 340, 262 * 256);  // a narrow raised piece
-    c->line(360, 380, 300 * 256);  // seabed between
-    c->line(400, 600, 262 * 256);  // the wider one wins
-    c->line(620, 1279, 300 * 256);
-    find_pipe_segment(c->centres, 1280, settings_above(300), c->search, c->classes);
+    c->line(0, 299, 670 * 256);
+    c->line(320, 340, 632 * 256);  // a narrow raised piece
+    c->line(360, 380, 670 * 256);  // seabed between
+    c->line(400, 600, 632 * 256);  // the wider one wins
+    c->line(620, 1279, 670 * 256);
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     REQUIRE(c->search.segment.first_column == 400);
     REQUIRE(c->search.segment.last_column == 600);
 }
 
-TEST_CASE("a pipe below the seabed segment with a converging mounting", "[stripe][pipe]") {
+TEST_CASE("a piece behind the seabed is dropped and counted, never the pipe", "[stripe][pipe]") {
     auto c = std::make_unique<Case>();
-    c->line(0, 399, 300 * 256);
-    c->line(410, 700, 330 * 256);
-    c->line(711, 1279, 300 * 256);
-    PieceSettings s = settings_above(300);
-    find_pipe_segment(c->centres, 1280, s, c->search, c->classes);
-    REQUIRE(c->search.status == StripeStatus::NoPipe);  // wrong side: not the pipe
-    s.pipe_side = PipeSide::Below;
-    find_pipe_segment(c->centres, 1280, s, c->search, c->classes);
+    c->line(0, 399, 670 * 256);
+    c->line(410, 700, 700 * 256);  // 88 mm behind the seabed: another laser's light or a reflection
+    c->line(711, 1279, 670 * 256);
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
+    REQUIRE(c->search.status == StripeStatus::NoPipe);
+    CHECK(c->search.pieces_behind_seabed == 1);
+    CHECK(c->classes[500] == ColumnClass::None);
+    CHECK(c->classes[800] == ColumnClass::Seabed);
+}
+
+TEST_CASE("centres this sheet cannot image within the depth range are dropped and counted", "[stripe][pipe]") {
+    auto c = std::make_unique<Case>();
+    c->line(0, 1279, 670 * 256);
+    c->line(100, 149, 900 * 256);  // below laser 1's image of any depth
+    c->line(200, 219, 520 * 256);  // laser 1 at 286 mm: nearer than the range
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
+    CHECK(c->search.columns_off_sheet == 70);
+    CHECK(c->classes[120] == ColumnClass::None);
+    CHECK(c->classes[210] == ColumnClass::None);
+    CHECK(c->classes[300] == ColumnClass::Seabed);
+    CHECK(c->search.status == StripeStatus::NoPipe);
+}
+
+TEST_CASE("a rolled seabed seen mostly on one side of an off-centre pipe is still the seabed", "[stripe][pipe]") {
+    // Seabed z = 500 / (1 - 0.35 s) (about 20 deg of roll), s = (u - 640) / 2500; a pipe 60 mm above it
+    // on columns 200-500; only 30 seabed columns left of it.
+    auto c = std::make_unique<Case>();
+    const auto seabed = [](int u) { return 500.0 / (1.0 - 0.35 * (u - 640) / 2500.0); };
+    for (int u = 150; u < 1280; ++u) {
+        if (u > 180 && u < 200) continue;  // shadow
+        if (u > 500 && u < 512) continue;
+        const double z = u >= 200 && u <= 500 ? seabed(u) - 60.0 : seabed(u);
+        c->centres.state[static_cast<std::size_t>(u)] = ColumnState::Valid;
+        c->centres.v_q8[static_cast<std::size_t>(u)] = row_q8_at_depth(z);
+    }
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     REQUIRE(c->search.status == StripeStatus::PipeFound);
-    REQUIRE(c->search.segment.first_column == 410);
+    CHECK(c->search.segment.first_column == 200);
+    CHECK(c->search.segment.last_column == 500);
+    CHECK(c->classes[160] == ColumnClass::Seabed);
+    CHECK(c->classes[1270] == ColumnClass::Seabed);
 }
 
 TEST_CASE("a pipe running into the image border is reported, not taken as its end", "[stripe][pipe]") {
     auto c = std::make_unique<Case>();
-    c->line(0, 200, 262 * 256);
-    c->line(211, 1279, 300 * 256);
-    find_pipe_segment(c->centres, 1280, settings_above(300), c->search, c->classes);
+    c->line(0, 200, 632 * 256);
+    c->line(211, 1279, 670 * 256);
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     REQUIRE(c->search.status == StripeStatus::PipeAtImageEdge);
     c = std::make_unique<Case>();
-    c->line(0, 1000, 300 * 256);
-    c->line(1010, 1275, 262 * 256);  // 4 empty columns before the border: still the edge
-    find_pipe_segment(c->centres, 1280, settings_above(300), c->search, c->classes);
+    c->line(0, 1000, 670 * 256);
+    c->line(1010, 1275, 632 * 256);  // 4 empty columns before the border: still the edge
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     REQUIRE(c->search.status == StripeStatus::PipeAtImageEdge);
 }
 
 TEST_CASE("a pipe segment leaving its region is reported", "[stripe][pipe]") {
     auto c = std::make_unique<Case>();
-    c->line(0, 399, 300 * 256);
+    c->line(0, 399, 670 * 256);
     c->line(400, 405, 0, ColumnState::Clipped);
-    c->line(406, 700, 262 * 256);
-    c->line(711, 1279, 300 * 256);
-    find_pipe_segment(c->centres, 1280, settings_above(300), c->search, c->classes);
+    c->line(406, 700, 632 * 256);
+    c->line(711, 1279, 670 * 256);
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     REQUIRE(c->search.status == StripeStatus::PipeBeyondRegion);
 }
 
-TEST_CASE("no pipe region, a narrow bump or a small offset give no pipe", "[stripe][pipe]") {
+TEST_CASE("a narrow bump or a small offset give no pipe", "[stripe][pipe]") {
     auto c = std::make_unique<Case>();
-    c->line(0, 399, 300 * 256);
-    c->line(410, 700, 262 * 256);
-    c->line(711, 1279, 300 * 256);
-    PieceSettings s = settings_above(300);
-    s.pipe_expected = false;
-    find_pipe_segment(c->centres, 1280, s, c->search, c->classes);
-    REQUIRE(c->search.status == StripeStatus::NoPipe);
-    REQUIRE(c->classes[500] == ColumnClass::Seabed);
-
-    c = std::make_unique<Case>();
-    c->line(0, 399, 300 * 256);
-    c->line(410, 420, 262 * 256);  // 11 columns < min_pipe_columns
-    c->line(431, 1279, 300 * 256);
-    find_pipe_segment(c->centres, 1280, settings_above(300), c->search, c->classes);
+    c->line(0, 399, 670 * 256);
+    c->line(410, 420, 632 * 256);  // 11 columns < min_pipe_columns
+    c->line(431, 1279, 670 * 256);
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     REQUIRE(c->search.status == StripeStatus::NoPipe);
 
     c = std::make_unique<Case>();
-    c->line(0, 399, 300 * 256);
-    c->line(400, 700, 296 * 256);  // only 4 px: a seabed undulation, not the pipe
-    c->line(701, 1279, 300 * 256);
-    find_pipe_segment(c->centres, 1280, settings_above(300), c->search, c->classes);
+    c->line(0, 399, 670 * 256);
+    c->line(400, 700, 667 * 256);  // only 4 px: a seabed undulation, not the pipe
+    c->line(701, 1279, 670 * 256);
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     REQUIRE(c->search.status == StripeStatus::NoPipe);
 }
 
 TEST_CASE("more pieces than the table holds is TooFragmented", "[stripe][pipe]") {
     auto c = std::make_unique<Case>();
     for (std::uint16_t u = 0; u < 1280; u = static_cast<std::uint16_t>(u + 10)) {
-        c->line(u, u, (u / 10 % 2 == 0 ? 300 : 280) * 256);  // alternating rows: a piece per column
+        c->line(u, u, (u / 10 % 2 == 0 ? 670 : 650) * 256);  // alternating rows: a piece per column
     }
-    find_pipe_segment(c->centres, 1280, settings_above(300), c->search, c->classes);
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     REQUIRE(c->search.status == StripeStatus::TooFragmented);
 }
 
 TEST_CASE("an empty profile has no pieces", "[stripe][pipe]") {
     auto c = std::make_unique<Case>();
-    find_pipe_segment(c->centres, 1280, settings_above(300), c->search, c->classes);
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     REQUIRE(c->search.status == StripeStatus::NotFound);
     REQUIRE(c->search.piece_count == 0);
 }

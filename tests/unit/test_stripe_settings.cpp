@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 
+#include "linear_sheet.hpp"
 #include "slv/stripe/extractor.hpp"
 
 using namespace slv::stripe;
@@ -37,7 +38,14 @@ TEST_CASE("out-of-range settings are refused with their field", "[stripe][settin
     refused([](auto& s) { s.min_peak_separation = 0; }, "min_peak_separation");
     refused([](auto& s) { s.min_peak_excess = 0; }, "min_peak_excess");
     refused([](auto& s) { s.min_peak_excess = 326401; }, "min_peak_excess");
-    refused([](auto& s) { s.max_pipe_offset = 0; }, "max_pipe_offset");
+    refused([](auto& s) { s.min_depth_mm = 31; }, "min_depth_mm");
+    refused([](auto& s) { s.max_depth_mm = 8001; }, "max_depth_mm");
+    refused([](auto& s) { s.max_depth_mm = s.min_depth_mm; }, "max_depth_mm");
+    refused([](auto& s) { s.max_seabed_step_mm = 0; }, "max_seabed_step_mm");
+    refused([](auto& s) { s.max_pipe_height_mm = 4001; }, "max_pipe_height_mm");
+    refused([](auto& s) { s.ambiguity_ratio_q8 = 0; }, "ambiguity_ratio_q8");
+    refused([](auto& s) { s.ambiguity_ratio_q8 = 257; }, "ambiguity_ratio_q8");
+    refused([](auto& s) { s.hint_tolerance_mm = 0; }, "hint_tolerance_mm");
     refused([](auto& s) { s.min_contrast = 0; }, "min_contrast");
     refused([](auto& s) { s.low_threshold_q8 = 257; }, "low_threshold_q8");
     refused([](auto& s) { s.otsu_row_step = 0; }, "otsu_row_step");
@@ -49,29 +57,44 @@ TEST_CASE("out-of-range settings are refused with their field", "[stripe][settin
     refused([](auto& s) { s.centre_fringe = 9; }, "centre_fringe");
     refused([](auto& s) { s.piece_jump = 0; }, "piece_jump");
     refused([](auto& s) { s.max_column_gap = 65; }, "max_column_gap");
-    refused([](auto& s) { s.min_pipe_offset = 0; }, "min_pipe_offset");
     refused([](auto& s) { s.min_pipe_columns = 1; }, "min_pipe_columns");
     refused([](auto& s) { s.min_pipe_columns = 1281; }, "min_pipe_columns");
-    refused([](auto& s) { s.layout.lasers[0].nominal_row = 1024; }, "layout.nominal_row");
-    refused([](auto& s) { s.layout.lasers[1].pipe_side = static_cast<PipeSide>(7); }, "layout.pipe_side");
-    // Stripes closer than the largest pipe offset cannot be told apart.
-    refused([](auto& s) { s.layout.lasers[0].nominal_row = 400; }, "max_pipe_offset");
+    refused([](auto& s) { s.seabed_tolerance_mm = 0; }, "seabed_tolerance_mm");
+    refused([](auto& s) { s.min_pipe_height_mm = 0; }, "min_pipe_height_mm");
 }
 
 TEST_CASE("an extractor keeps its settings when new ones are refused", "[stripe][settings]") {
     static StripeExtractor extractor;
-    ExtractionSettings s;
-    s.image_width = 320;
-    s.image_height = 240;
-    s.layout.lasers[0].nominal_row = 180;
-    s.layout.lasers[1].nominal_row = 60;
-    s.max_pipe_offset = 60;
-    REQUIRE(extractor.configure(s).ok);
+    static const slv::test::LinearSheetGeometry geometry;
+    const ExtractionSettings s = geometry.settings();
+    REQUIRE(extractor.configure(s, geometry.geometry()).ok);
     ExtractionSettings bad = s;
     bad.image_width = 0;
-    const SettingsCheck check = extractor.configure(bad);
+    const SettingsCheck check = extractor.configure(bad, geometry.geometry());
     REQUIRE_FALSE(check.ok);
-    REQUIRE(extractor.settings().image_width == 320);
+    REQUIRE(extractor.settings().image_width == 1280);
+}
+
+TEST_CASE("an extractor refuses a sheet geometry that does not fit, naming the problem", "[stripe][settings]") {
+    static StripeExtractor extractor;
+    static const slv::test::LinearSheetGeometry geometry;
+    const ExtractionSettings s = geometry.settings();
+    SheetGeometry missing = geometry.geometry();
+    missing.lasers[1] = nullptr;
+    CHECK(std::string(extractor.configure(s, missing).field) == "geometry");
+    CHECK(std::string(extractor.configure(s, missing).reason) == describe(GeometryProblem::Missing));
+    SheetGeometry swapped{{geometry.geometry().lasers[1], geometry.geometry().lasers[0]}};
+    CHECK(std::string(extractor.configure(s, swapped).reason) == describe(GeometryProblem::WrongLaser));
+    static slv::triangulation::CompactSheetTable damaged;
+    damaged = geometry.table(0);
+    damaged.nodes[100].w_q36 += 1;  // no longer matches its checksum
+    CHECK(std::string(extractor.configure(s, SheetGeometry{{&damaged, &geometry.table(1)}}).reason) ==
+          describe(GeometryProblem::Damaged));
+    ExtractionSettings other_size = s;
+    other_size.image_width = 640;
+    CHECK(std::string(extractor.configure(other_size, geometry.geometry()).reason) == describe(GeometryProblem::WrongImageSize));
+    const std::uint8_t pixel = 0;
+    CHECK(extractor.extract(slv::image::ImageView{&pixel, 1, 1, 1}).status == FrameStatus::NotConfigured);
 }
 
 TEST_CASE("an extractor without settings refuses to extract", "[stripe][settings]") {

@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include <Eigen/Dense>
 
 #include "slv/optics/refraction.hpp"
+#include "slv/triangulation/compact_table_builder.hpp"
+#include "slv/triangulation/exact_sheet_model.hpp"
 
 namespace slv::calibration {
 namespace {
@@ -59,30 +63,75 @@ std::optional<double> stripe_row_at_depth(const optics::SensorGeometry& sensor, 
     return pixel->y();
 }
 
-std::optional<stripe::ExtractionSettings> derive_extraction_settings(const optics::SensorGeometry& sensor,
-                                                                     const SurveyGeometry& survey,
-                                                                     stripe::ExtractionSettings base) {
+std::optional<DepthRange> visible_depth_range(const optics::SensorGeometry& sensor) {
+    // 1 mm steps from just beyond the port: the first and the last depth of the first run where
+    // both central rays are imaged.
+    std::optional<DepthRange> range;
+    for (double z = 20.0; z <= kMaxExtractionDepthMm; z += 1.0) {
+        const bool both = stripe_row_at_depth(sensor, 0, z) && stripe_row_at_depth(sensor, 1, z);
+        if (both && !range) {
+            range = DepthRange{z, z};
+        } else if (both) {
+            range->max_mm = z;
+        } else if (range) {
+            break;
+        }
+    }
+    return range;
+}
+
+namespace {
+
+// Lateral position (camera y) of a laser's central ray at depth z, in water.
+std::optional<double> central_ray_y(const optics::SensorGeometry& sensor, int laser, double z) {
+    const optics::LineLaser& l = sensor.lasers[static_cast<std::size_t>(laser)];
+    const auto ray = optics::trace_into_water(sensor.port, l.origin_mm, l.central_dir);
+    if (!ray || ray->direction.z() <= 0.0 || z <= ray->origin.z()) return std::nullopt;
+    return ray->origin.y() + (z - ray->origin.z()) / ray->direction.z() * ray->direction.y();
+}
+
+}  // namespace
+
+std::unique_ptr<ExtractionSetup> derive_extraction_setup(const optics::SensorGeometry& sensor, stripe::ExtractionSettings base) {
+    const auto range = visible_depth_range(sensor);
+    if (!range || range->max_mm - range->min_mm < 10.0) {
+        throw std::invalid_argument(
+            "stripe extraction: there is no depth at which both lasers' stripes are in the image; check the calibration's "
+            "lasers (origin_mm, central_dir) and intrinsics");
+    }
     base.image_width = static_cast<std::uint16_t>(sensor.camera.width);
     base.image_height = static_cast<std::uint16_t>(sensor.camera.height);
-    double largest_offset = 0.0;
-    for (int laser = 0; laser < 2; ++laser) {
-        const auto seabed = stripe_row_at_depth(sensor, laser, survey.working_distance_mm);
-        const auto pipe_top = stripe_row_at_depth(sensor, laser, survey.working_distance_mm - survey.max_pipe_height_mm);
-        if (!seabed || !pipe_top) {
-            return std::nullopt;
-        }
-        auto& layout = base.layout.lasers[static_cast<std::size_t>(laser)];
-        layout.nominal_row = static_cast<std::uint16_t>(std::lround(*seabed));
-        layout.pipe_side = *pipe_top < *seabed ? stripe::PipeSide::Above : stripe::PipeSide::Below;
-        largest_offset = std::max(largest_offset, std::abs(*pipe_top - *seabed));
+    base.min_depth_mm = static_cast<std::uint16_t>(std::ceil(range->min_mm));
+    base.max_depth_mm = static_cast<std::uint16_t>(std::floor(range->max_mm));
+    // Both stripes on one seabed: their depths differ by the sheets' distance on the seabed times
+    // the tangent of the steepest tilt (slope with roll or pitch), plus a margin for the row peaks'
+    // depth being read at one column.
+    double widest = 0.0;
+    for (double z = range->min_mm; z <= range->max_mm; z += 10.0) {
+        const auto y1 = central_ray_y(sensor, 0, z), y2 = central_ray_y(sensor, 1, z);
+        if (y1 && y2) widest = std::max(widest, std::abs(*y1 - *y2));
     }
-    // Peaks of one stripe lie at most the pipe's offset apart (a quarter more for range changes).
-    // A stripe's region spans from its pipe peak (the pipe's top, the extreme row) to its seabed
-    // peak, widened by h_t: enough for the stripe's thickness, a little roll and a pipe top a bit
-    // beyond the peak row, so h_t grows only slowly with the offset.
-    base.max_pipe_offset = static_cast<std::uint16_t>(std::ceil(1.25 * largest_offset) + 2.0);
-    base.region_half_width = static_cast<std::uint16_t>(std::clamp(std::ceil(0.1 * largest_offset) + 12.0, 24.0, 64.0));
-    return base;
+    base.max_seabed_step_mm = static_cast<std::uint16_t>(std::ceil(widest * std::tan(kMaxSeabedTiltDeg * M_PI / 180.0)) + 20.0);
+    auto setup = std::make_unique<ExtractionSetup>();
+    setup->depth_range = *range;
+    triangulation::CompactTableSettings table_settings;
+    table_settings.min_depth_mm = base.min_depth_mm;
+    table_settings.max_depth_mm = base.max_depth_mm;
+    try {
+        const triangulation::ExactSheetModel model(sensor);
+        for (int laser = 0; laser < 2; ++laser) {
+            setup->tables[static_cast<std::size_t>(laser)] = triangulation::build_compact_table(model, laser, table_settings);
+        }
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string("stripe extraction: ") + e.what());
+    }
+    const stripe::SettingsCheck check = stripe::validate(base);
+    if (!check.ok) {
+        throw std::invalid_argument(std::string("stripe extraction: the calibration gives an invalid setting ") + check.field +
+                                    ": " + check.reason);
+    }
+    setup->settings = base;
+    return setup;
 }
 
 }  // namespace slv::calibration

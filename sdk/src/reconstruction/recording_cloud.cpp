@@ -4,7 +4,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "slv/calibration/extraction_settings.hpp"
+#include "slv/extraction/sensor_extractor.hpp"
 #include "slv/recording/recording_reader.hpp"
 #include "slv/reconstruction/world_points.hpp"
 #include "slv/stripe/extractor.hpp"
@@ -74,7 +74,7 @@ CloudJobReport recording_to_cloud(const std::filesystem::path& path, const Cloud
     CloudJobReport report;
     report.model = triangulation::describe(settings.model);
     report.pose = settings.pose_description;
-    auto extractor = std::make_unique<stripe::StripeExtractor>();
+    std::unique_ptr<extraction::SensorExtractor> extractor;
     std::unique_ptr<triangulation::SensorTriangulator> triangulator;
     calibration::SensorCalibration calibration;
     std::vector<pointcloud::CloudPoint> points;
@@ -83,19 +83,12 @@ CloudJobReport recording_to_cloud(const std::filesystem::path& path, const Cloud
         if (record->is(recording::RecordType::Metadata)) {
             const auto metadata = recording::decode_metadata(*record);
             calibration = settings.calibration ? *settings.calibration : metadata.calibration;
-            double seabed_mm = settings.camera_to_seabed_mm;
-            if (seabed_mm <= 0.0 && metadata.scene.contains("working_distance_m")) {
-                // Simulated surveys hold the working distance to the pipe's top: add a pipe's height.
-                seabed_mm = metadata.scene.at("working_distance_m").get<double>() * 1000.0 + 75.0;
+            try {
+                extractor = std::make_unique<extraction::SensorExtractor>(calibration.geometry);
+            } catch (const std::invalid_argument& e) {
+                throw std::runtime_error("cannot extract the stripes of " + path.string() + ": " + e.what());
             }
-            calibration::SurveyGeometry survey;
-            survey.working_distance_mm = seabed_mm > 0.0 ? seabed_mm : 450.0;
-            const auto extraction = calibration::derive_extraction_settings(calibration.geometry, survey);
-            if (!extraction || !extractor->configure(*extraction).ok) {
-                throw std::runtime_error("the calibration of " + path.string() +
-                                         " gives no stripe extraction settings (a laser's stripe is not in the image at " +
-                                         std::to_string(static_cast<int>(survey.working_distance_mm)) + " mm)");
-            }
+            if (settings.camera_to_seabed_hint_mm > 0.0) extractor->set_altitude_hint(settings.camera_to_seabed_hint_mm);
             try {
                 triangulator = std::make_unique<triangulation::SensorTriangulator>(calibration, settings.model);
             } catch (const std::invalid_argument& e) {

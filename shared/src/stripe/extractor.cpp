@@ -4,13 +4,31 @@
 
 namespace slv::stripe {
 
-SettingsCheck StripeExtractor::configure(const ExtractionSettings& settings) {
+SettingsCheck StripeExtractor::configure(const ExtractionSettings& settings, const SheetGeometry& geometry) {
     const SettingsCheck check = validate(settings);
-    if (check.ok) {
-        settings_ = settings;
-        configured_ = true;
+    if (!check.ok) {
+        return check;
     }
+    const GeometryProblem problem = check_geometry(geometry, settings);
+    if (problem != GeometryProblem::None) {
+        return SettingsCheck{false, "geometry", describe(problem)};
+    }
+    settings_ = settings;
+    geometry_ = geometry;
+    configured_ = true;
+    have_previous_ = false;
     return check;
+}
+
+DepthHint StripeExtractor::current_hint() const {
+    DepthHint hint;
+    if (external_hint_mm_ > 0) {
+        hint.seabed_depth_mm[0] = hint.seabed_depth_mm[1] = external_hint_mm_;
+    } else if (have_previous_ && frames_since_attributed_ < settings_.hint_max_age_frames) {
+        hint.seabed_depth_mm[0] = previous_seabed_mm_[0];
+        hint.seabed_depth_mm[1] = previous_seabed_mm_[1];
+    }
+    return hint;
 }
 
 const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
@@ -37,16 +55,31 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
     for (std::uint8_t i = 0; i < result_.peak_count; ++i) {
         result_.peak_rows[i] = peaks[i].row;
     }
-    const std::array<StripeRegion, 2> regions = find_stripe_regions(peaks.data(), result_.peak_count, settings_);
+    const PeakAttribution attribution =
+        attribute_peaks(peaks.data(), result_.peak_count, settings_, geometry_, current_hint());
+    result_.attribution = attribution.status;
+    result_.peak_laser = attribution.laser_of_peak;
+    result_.unattributed_peaks = attribution.unattributed_peaks;
+    result_.contested_peaks = attribution.contested_peaks;
     for (std::uint8_t laser = 0; laser < 2; ++laser) {
-        extract_stripe(frame, regions[laser], settings_.layout.lasers[laser].pipe_side, result_.stripes[laser]);
+        extract_stripe(frame, attribution.regions[laser], *geometry_.lasers[laser], result_.stripes[laser]);
+    }
+    if (have_previous_ && frames_since_attributed_ < 0xFFFFFFFFu) {
+        ++frames_since_attributed_;
+    }
+    if (attribution.status == Attribution::Unique || attribution.status == Attribution::ResolvedByHint) {
+        for (int laser = 0; laser < 2; ++laser) {
+            previous_seabed_mm_[laser] = attribution.regions[static_cast<std::size_t>(laser)].seabed_depth_mm;
+        }
+        frames_since_attributed_ = 0;
+        have_previous_ = true;
     }
     summarise();
     return result_;
 }
 
-void StripeExtractor::extract_stripe(const image::ImageView& frame, const StripeRegion& region, PipeSide pipe_side,
-                                     StripeProfile& profile) {
+void StripeExtractor::extract_stripe(const image::ImageView& frame, const StripeRegion& region,
+                                     const triangulation::CompactSheetTable& sheet, StripeProfile& profile) {
     profile.status = StripeStatus::NotFound;
     if (!region.found) {
         return;
@@ -56,6 +89,7 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
     profile.seabed_peak_row = region.seabed_peak_row;
     profile.region_top = region.rows.top;
     profile.region_bottom = region.rows.bottom;
+    profile.seabed_peak_depth_mm = region.seabed_depth_mm > 0 ? region.seabed_depth_mm : 0;
 
     histogram_of_rows(frame, region.rows, histogram_, settings_.otsu_row_step);
     const OtsuResult otsu = otsu_threshold(histogram_);
@@ -80,15 +114,14 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
                                          settings_.centre_fringe};
     column_centres(frame, region.rows, components_, centre_settings, scratch_, centres_);
 
-    const PieceSettings piece_settings{settings_.piece_jump,
-                                       settings_.max_column_gap,
-                                       settings_.min_pipe_offset,
-                                       settings_.min_pipe_columns,
-                                       pipe_side,
-                                       std::int32_t{region.seabed_peak_row} << 8,
-                                       region.has_pipe_peak};
-    find_pipe_segment(centres_, frame.width, piece_settings, pipe_search_, profile.column_class);
+    const PieceSettings piece_settings{settings_.piece_jump,       settings_.max_column_gap,
+                                       settings_.min_pipe_columns, settings_.seabed_tolerance_mm,
+                                       settings_.min_pipe_height_mm, settings_.min_depth_mm,
+                                       settings_.max_depth_mm,     region.seabed_depth_mm};
+    find_pipe_segment(centres_, frame.width, sheet, piece_settings, pipe_search_, profile.column_class);
     profile.pipe = pipe_search_.segment;
+    profile.columns_off_sheet = pipe_search_.columns_off_sheet;
+    profile.pieces_behind_seabed = pipe_search_.pieces_behind_seabed;
     std::uint16_t valid = 0;
     for (std::uint16_t u = 0; u < frame.width; ++u) {
         const bool is_valid = profile.column_class[u] != ColumnClass::None;
@@ -107,7 +140,9 @@ void StripeExtractor::summarise() {
         return s.status != StripeStatus::NotFound;
     };
     const auto either = [&](StripeStatus status) { return s1.status == status || s2.status == status; };
-    if (!found(s1) && !found(s2)) {
+    if (result_.attribution == Attribution::Ambiguous) {
+        result_.status = FrameStatus::StripesAmbiguous;
+    } else if (!found(s1) && !found(s2)) {
         result_.status = FrameStatus::NoStripe;
     } else if (!found(s1) || !found(s2)) {
         result_.status = FrameStatus::OneStripe;

@@ -3,95 +3,121 @@
 namespace slv::stripe {
 namespace {
 
-std::int32_t abs_difference(std::int32_t a, std::int32_t b) { return a > b ? a - b : b - a; }
+constexpr int kShiftS = 14;  // s_q30 -> s' Q16
+constexpr int kShiftW = 12;  // w_q36 -> w' Q24 per mm
 
-// Splits the valid columns into pieces. Returns false if there are more pieces than the table holds.
-bool split_into_pieces(const ColumnCentres& centres, std::uint16_t width, const PieceSettings& settings,
-                       PipeSearch& search) {
+std::int32_t abs32(std::int32_t a) { return a < 0 ? -a : a; }
+std::int64_t abs64(std::int64_t a) { return a < 0 ? -a : a; }
+
+// The band in w' that a depth difference of `mm` makes at w' (dw = dz w^2): w' < 2^19, so
+// w'^2 mm < 2^38 * 2^8 = 2^46.
+std::int64_t w_band(std::int64_t w, std::int32_t mm) { return w <= 0 ? 0 : (w * w * mm) >> 24; }
+
+// Height in mm Q4 of a point at w' in front of the line's w_line: z_line - z = (w - w_line) / (w w_line),
+// with z = 2^24 / w'. |dw| < 2^19, shifted by 28: < 2^47; w w_line < 2^38.
+std::int32_t height_q4(std::int64_t w, std::int64_t w_line) {
+    if (w <= 0 || w_line <= 0) return 0;
+    return static_cast<std::int32_t>(((w - w_line) * (std::int64_t{1} << 28)) / (w * w_line));
+}
+
+// Least-squares slope (Q16) of w' over s' from the sums; 0 if s' does not vary. The numerator and
+// denominator are below 2^57 (see StripePiece); both are shifted until the numerator, shifted by
+// 16, fits int64.
+std::int64_t fit_slope(std::int64_t n, std::int64_t ss, std::int64_t sw, std::int64_t sum_s, std::int64_t sum_w) {
+    std::int64_t num = n * sw - sum_s * sum_w;
+    std::int64_t den = n * ss - sum_s * sum_s;
+    while (abs64(num) >= (std::int64_t{1} << 46) || den >= (std::int64_t{1} << 46)) {
+        num /= 2;
+        den /= 2;
+    }
+    if (den <= 0) return 0;
+    return (num * 65536) / den;
+}
+
+struct Sums {
+    std::int64_t n = 0, s = 0, w = 0, ss = 0, sw = 0;
+    void add(const StripePiece& p) {
+        n += p.columns;
+        s += p.sum_s;
+        w += p.sum_w;
+        ss += p.sum_ss;
+        sw += p.sum_sw;
+    }
+};
+
+SeabedLine line_of(const Sums& sums) {
+    SeabedLine line;
+    if (sums.n <= 0) return line;
+    line.found = true;
+    line.s0 = static_cast<std::int32_t>(sums.s / sums.n);
+    line.w0 = static_cast<std::int32_t>(sums.w / sums.n);
+    line.slope_q16 = sums.n >= 4 ? fit_slope(sums.n, sums.ss, sums.sw, sums.s, sums.w) : 0;
+    // The line passes through the exact mean, not the truncated one.
+    line.w0 = static_cast<std::int32_t>(line.w0 - ((sums.s - std::int64_t{line.s0} * sums.n) * line.slope_q16) / (65536 * sums.n));
+    return line;
+}
+
+SeabedLine piece_line(const StripePiece& p) {
+    Sums sums;
+    sums.add(p);
+    return line_of(sums);
+}
+
+enum class Fit : std::uint8_t { On, InFront, Behind, Neither };
+
+// Where a piece lies relative to a line: its own fitted line, compared at both ends.
+Fit fit_of(const StripePiece& p, const SeabedLine& own, const SeabedLine& line, std::int32_t tolerance_mm) {
+    const std::int64_t band = w_band(line.at((p.s_first + p.s_last) / 2), tolerance_mm);
+    const std::int64_t e1 = own.at(p.s_first) - line.at(p.s_first);
+    const std::int64_t e2 = own.at(p.s_last) - line.at(p.s_last);
+    if (abs64(e1) <= band && abs64(e2) <= band) return Fit::On;
+    if (e1 < -band && e2 < -band) return Fit::Behind;
+    if (e1 > band && e2 > band) return Fit::InFront;
+    return Fit::Neither;
+}
+
+// Columns on the line minus twice the columns behind it (a seabed has nothing behind it).
+std::int32_t score_line(const PipeSearch& search, const SeabedLine* own, const SeabedLine& line, std::int32_t tolerance_mm) {
+    std::int32_t score = 0;
+    for (std::uint8_t i = 0; i < search.piece_count; ++i) {
+        const Fit f = fit_of(search.pieces[i], own[i], line, tolerance_mm);
+        score += f == Fit::On ? search.pieces[i].columns : (f == Fit::Behind ? -2 * search.pieces[i].columns : 0);
+    }
+    return score;
+}
+
+// Splits the on-sheet centres into pieces. Returns false if there are more pieces than the table holds.
+bool split_into_pieces(const ColumnCentres& centres, std::uint16_t width, const PieceSettings& settings, PipeSearch& search) {
     search.piece_count = 0;
     const std::int32_t jump_q8 = std::int32_t{settings.piece_jump} << 8;
-    int last_valid = -1;  // column of the previous valid centre
+    int last_valid = -1;
     for (std::uint16_t u = 0; u < width; ++u) {
-        if (centres.state[u] != ColumnState::Valid) {
-            continue;
-        }
+        if (!search.on_sheet[u]) continue;
         const bool continues = last_valid >= 0 && u - last_valid - 1 <= settings.max_column_gap &&
-                               abs_difference(centres.v_q8[u], centres.v_q8[static_cast<std::size_t>(last_valid)]) <= jump_q8;
+                               abs32(centres.v_q8[u] - centres.v_q8[static_cast<std::size_t>(last_valid)]) <= jump_q8;
         if (!continues) {
-            if (search.piece_count == kMaxPieces) {
-                return false;
-            }
-            search.pieces[search.piece_count++] = StripePiece{u, u, 0, false};
+            if (search.piece_count == kMaxPieces) return false;
+            StripePiece& fresh = search.pieces[search.piece_count++];
+            fresh = StripePiece{};
+            fresh.first = u;
+            fresh.s_first = search.s[u];
         }
         StripePiece& piece = search.pieces[search.piece_count - 1];
+        const std::int64_t s = search.s[u], w = search.w[u];
         piece.last = u;
+        piece.s_last = search.s[u];
         ++piece.columns;
+        piece.sum_s += s;
+        piece.sum_w += w;
+        piece.sum_ss += s * s;
+        piece.sum_sw += s * w;
         last_valid = u;
     }
     return true;
 }
 
-// The seabed under a stripe as a line v = mean_v + slope (u - mean_u): a rolled vehicle tilts the
-// stripe, so one row cannot tell a pipe piece from the seabed across the whole image.
-struct SeabedLine {
-    std::int32_t reference_q8 = 0;  // row the fit is relative to (Q23.8)
-    std::int32_t mean_u = 0;        // Q0, centred columns (u - 640)
-    std::int32_t mean_dv_q8 = 0;    // mean row offset from the reference, Q23.8
-    std::int64_t slope_q24 = 0;     // Q8 rows per column, with 16 more fractional bits
-
-    [[nodiscard]] std::int32_t at(std::uint16_t u) const {
-        const std::int64_t du = std::int64_t{u} - 640 - mean_u;
-        return reference_q8 + mean_dv_q8 + static_cast<std::int32_t>((du * slope_q24) / 65536);
-    }
-};
-
-// Least-squares line through the valid columns within `band_q8` of `line`. Offsets are kept below
-// 255 px (65280 in Q8) and columns centred (|u - 640| <= 640), so with n <= 1280:
-// n * sum(du * dv) < 1280 * 1280 * 640 * 65280 < 2^46, shifted by 16 < 2^62: fits int64.
-SeabedLine fit_seabed_line(const ColumnCentres& centres, std::uint16_t width, const SeabedLine& line,
-                           std::int32_t band_q8) {
-    std::int64_t n = 0;
-    std::int64_t su = 0;
-    std::int64_t sv = 0;
-    std::int64_t suu = 0;
-    std::int64_t suv = 0;
-    for (std::uint16_t u = 0; u < width; ++u) {
-        if (centres.state[u] != ColumnState::Valid) {
-            continue;
-        }
-        const std::int32_t offset = centres.v_q8[u] - line.at(u);
-        const std::int32_t dv = centres.v_q8[u] - line.reference_q8;
-        if (abs_difference(offset, 0) > band_q8 || abs_difference(dv, 0) >= 65280) {
-            continue;
-        }
-        const std::int64_t du = std::int64_t{u} - 640;
-        ++n;
-        su += du;
-        sv += dv;
-        suu += du * du;
-        suv += du * dv;
-    }
-    const std::int64_t denominator = n * suu - su * su;  // < 1280 * 1280 * 640^2 < 2^40
-    if (n < 16 || denominator <= 0) {
-        return line;  // too few seabed columns to fit: keep the previous line
-    }
-    SeabedLine fitted;
-    fitted.reference_q8 = line.reference_q8;
-    fitted.mean_u = static_cast<std::int32_t>(su / n);
-    fitted.mean_dv_q8 = static_cast<std::int32_t>(sv / n);
-    // A stripe steeper than one row per column is no seabed (the vehicle does not roll 45 deg).
-    constexpr std::int64_t kMaxSlopeQ24 = std::int64_t{256} << 16;
-    const std::int64_t slope = ((n * suv - su * sv) * 65536) / denominator;
-    fitted.slope_q24 = slope > kMaxSlopeQ24 ? kMaxSlopeQ24 : (slope < -kMaxSlopeQ24 ? -kMaxSlopeQ24 : slope);
-    // The line must pass through (mean_u, mean_dv) exactly as computed with the integer mean.
-    const std::int64_t du_mean_error = su - std::int64_t{fitted.mean_u} * n;  // |.| < n
-    fitted.mean_dv_q8 -= static_cast<std::int32_t>((du_mean_error * fitted.slope_q24) / (65536 * n));
-    return fitted;
-}
-
 // True if a column just beyond the segment end (within the gap tolerance) left the region.
-bool runs_out_of_region(const ColumnCentres& centres, std::uint16_t width, const PipeSegment& segment,
-                        std::uint8_t gap) {
+bool runs_out_of_region(const ColumnCentres& centres, std::uint16_t width, const PipeSegment& segment, std::uint8_t gap) {
     for (int k = 1; k <= gap + 1; ++k) {
         const int left = segment.first_column - k;
         const int right = segment.last_column + k;
@@ -103,64 +129,144 @@ bool runs_out_of_region(const ColumnCentres& centres, std::uint16_t width, const
     return false;
 }
 
+// The seabed line: the best of the seabed peak's level line, every long piece's own line and the
+// lines through two long pieces, then refitted twice to all the pieces on it.
+SeabedLine find_seabed(PipeSearch& search, const SeabedLine* own, const PieceSettings& settings) {
+    constexpr int kCandidatePieces = 8;
+    std::uint8_t longest[kCandidatePieces];
+    int count = 0;
+    for (std::uint8_t i = 0; i < search.piece_count; ++i) {
+        if (search.pieces[i].columns < 8) continue;
+        // Insertion into the list of the longest pieces.
+        int at = count < kCandidatePieces ? count++ : kCandidatePieces;
+        while (at > 0 && search.pieces[longest[at - 1]].columns < search.pieces[i].columns) {
+            if (at < kCandidatePieces) longest[at] = longest[at - 1];
+            --at;
+        }
+        if (at < kCandidatePieces) longest[at] = i;
+    }
+    const std::int32_t tol = settings.seabed_tolerance_mm;
+    SeabedLine best;
+    std::int32_t best_score = 0;
+    const auto consider = [&](const SeabedLine& line) {
+        if (!line.found) return;
+        const std::int32_t score = score_line(search, own, line, tol);
+        if (!best.found || score > best_score) {
+            best = line;
+            best_score = score;
+        }
+    };
+    if (settings.seabed_depth_mm > 0) {
+        SeabedLine level;
+        level.found = true;
+        level.w0 = static_cast<std::int32_t>((std::int64_t{1} << 24) / settings.seabed_depth_mm);
+        consider(level);
+    }
+    for (int a = 0; a < count; ++a) {
+        consider(own[longest[a]]);
+        for (int b = a + 1; b < count; ++b) {
+            const SeabedLine& la = own[longest[a]];
+            const SeabedLine& lb = own[longest[b]];
+            const std::int64_t ds = std::int64_t{lb.s0} - la.s0;
+            if (abs64(ds) < 64) continue;  // s' 64 = 0.001: the means are too close for a slope
+            SeabedLine through;
+            through.found = true;
+            through.s0 = la.s0;
+            through.w0 = la.w0;
+            through.slope_q16 = ((std::int64_t{lb.w0} - la.w0) * 65536) / ds;  // |dw| < 2^19: < 2^35
+            consider(through);
+        }
+    }
+    if (!best.found || best_score <= 0) return SeabedLine{};
+    for (int pass = 0; pass < 2; ++pass) {
+        Sums sums;
+        for (std::uint8_t i = 0; i < search.piece_count; ++i) {
+            if (fit_of(search.pieces[i], own[i], best, tol) == Fit::On) sums.add(search.pieces[i]);
+        }
+        if (sums.n < 8) break;
+        best = line_of(sums);
+    }
+    return best;
+}
+
 }  // namespace
 
-void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const PieceSettings& settings,
-                       PipeSearch& search, std::array<ColumnClass, image::kMaxWidth>& classes) {
+void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const triangulation::CompactSheetTable& sheet,
+                       const PieceSettings& settings, PipeSearch& search, std::array<ColumnClass, image::kMaxWidth>& classes) {
     search.status = StripeStatus::NotFound;
     search.segment = PipeSegment{};
+    search.seabed = SeabedLine{};
+    search.columns_off_sheet = 0;
+    search.pieces_behind_seabed = 0;
+    search.piece_count = 0;
+    // Each centre on the sheet: its (s', w'), if this laser's sheet images it within the depth range.
+    const std::int64_t w_near = (std::int64_t{1} << 36) / settings.min_depth_mm;
+    const std::int64_t w_far = (std::int64_t{1} << 36) / settings.max_depth_mm;
+    std::uint16_t valid = 0;
     for (std::uint16_t u = 0; u < width; ++u) {
-        classes[u] = centres.state[u] == ColumnState::Valid ? ColumnClass::Seabed : ColumnClass::None;
+        classes[u] = ColumnClass::None;
+        search.on_sheet[u] = false;
+        if (centres.state[u] != ColumnState::Valid) continue;
+        triangulation::SheetCoordinates c{};
+        if (triangulation::lookup_sheet(sheet, std::int32_t{u} << 8, centres.v_q8[u], c) != triangulation::CompactLookupStatus::Ok ||
+            c.w_q36 > w_near || c.w_q36 < w_far) {
+            ++search.columns_off_sheet;
+            continue;
+        }
+        search.on_sheet[u] = true;
+        search.s[u] = c.s_q30 >> kShiftS;
+        search.w[u] = c.w_q36 >> kShiftW;
+        ++valid;
     }
+    if (valid == 0) return;
     if (!split_into_pieces(centres, width, settings, search)) {
         search.status = StripeStatus::TooFragmented;
         return;
     }
-    if (search.piece_count == 0) {
-        return;
-    }
-    const std::int32_t min_offset_q8 = std::int32_t{settings.min_pipe_offset} << 8;
-    // The seabed line, refined from the seabed row of eq. 4: each pass fits the columns within half
-    // the pipe offset of the previous line.
-    SeabedLine seabed;
-    seabed.reference_q8 = settings.seabed_row_q8;
-    seabed.mean_u = 0;
-    for (int pass = 0; pass < 3; ++pass) {
-        seabed = fit_seabed_line(centres, width, seabed, min_offset_q8 / 2);
-    }
+    SeabedLine own[kMaxPieces];
+    for (std::uint8_t i = 0; i < search.piece_count; ++i) own[i] = piece_line(search.pieces[i]);
+    search.seabed = find_seabed(search, own, settings);
+    search.status = StripeStatus::NoPipe;
     for (std::uint8_t i = 0; i < search.piece_count; ++i) {
         StripePiece& piece = search.pieces[i];
-        // Mean offset of the piece from the seabed line (each |offset| < 2^18, sum < 2^29).
-        std::int32_t sum_offset = 0;
-        for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
-            if (centres.state[u] == ColumnState::Valid) {
-                sum_offset += centres.v_q8[u] - seabed.at(u);
+        piece.piece_class = PieceClass::Seabed;
+        if (search.seabed.found) {
+            const Fit f = fit_of(piece, own[i], search.seabed, settings.seabed_tolerance_mm);
+            const std::int32_t mean_s = static_cast<std::int32_t>(piece.sum_s / piece.columns);
+            const std::int64_t mean_w = piece.sum_w / piece.columns;
+            const std::int32_t height = height_q4(mean_w, search.seabed.at(mean_s));
+            if (f == Fit::Behind && height < -16 * 2 * std::int32_t{settings.seabed_tolerance_mm}) {
+                piece.piece_class = PieceClass::BehindSeabed;
+                ++search.pieces_behind_seabed;
+            } else if (height >= 16 * std::int32_t{settings.min_pipe_height_mm}) {
+                piece.piece_class = PieceClass::Raised;
+            } else if (height > 16 * std::int32_t{settings.seabed_tolerance_mm}) {
+                piece.piece_class = PieceClass::Between;
             }
         }
-        const std::int32_t mean_offset = sum_offset / piece.columns;
-        const std::int32_t towards_pipe = settings.pipe_side == PipeSide::Above ? -mean_offset : mean_offset;
-        // Without an eq. 4 pipe region a displaced piece is not trusted as the pipe.
-        piece.on_pipe = settings.pipe_expected && towards_pipe >= min_offset_q8;
-        if (piece.on_pipe) {
-            for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
-                if (centres.state[u] == ColumnState::Valid) {
-                    classes[u] = ColumnClass::Pipe;
-                }
-            }
+        const ColumnClass cls = piece.piece_class == PieceClass::Raised         ? ColumnClass::Pipe
+                                : piece.piece_class == PieceClass::BehindSeabed ? ColumnClass::None
+                                                                                : ColumnClass::Seabed;
+        for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
+            if (search.on_sheet[u]) classes[u] = cls;
         }
     }
-    search.status = StripeStatus::NoPipe;
-    // Widest run of consecutive pipe pieces.
+    // Widest run of consecutive raised pieces (a dropped piece between them does not break it).
     bool found = false;
     std::uint16_t best_span = 0;
     for (std::uint8_t i = 0; i < search.piece_count;) {
-        if (!search.pieces[i].on_pipe) {
+        if (search.pieces[i].piece_class != PieceClass::Raised) {
             ++i;
             continue;
         }
-        std::uint8_t j = i;
-        while (j + 1 < search.piece_count && search.pieces[j + 1].on_pipe) {
-            ++j;
+        std::uint8_t j = i, k = i;
+        while (++k < search.piece_count) {
+            const PieceClass next = search.pieces[k].piece_class;
+            if (next == PieceClass::Raised) {
+                j = k;
+            } else if (next != PieceClass::BehindSeabed) {
+                break;
+            }
         }
         const auto span = static_cast<std::uint16_t>(search.pieces[j].last - search.pieces[i].first + 1);
         if (span > best_span) {
@@ -170,9 +276,7 @@ void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const 
         }
         i = static_cast<std::uint8_t>(j + 1);
     }
-    if (!found || best_span < settings.min_pipe_columns) {
-        return;
-    }
+    if (!found || best_span < settings.min_pipe_columns) return;
     const PipeSegment& segment = search.segment;
     if (segment.first_column <= settings.max_column_gap || segment.last_column + settings.max_column_gap >= width - 1) {
         search.status = StripeStatus::PipeAtImageEdge;

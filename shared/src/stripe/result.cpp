@@ -25,6 +25,7 @@ const char* describe(FrameStatus status) {
         case FrameStatus::PipeAtImageEdge: return "pipe at the image edge";
         case FrameStatus::PipeBeyondRegion: return "pipe segment leaves its stripe region";
         case FrameStatus::StripeUnreliable: return "a stripe is too fragmented to trust";
+        case FrameStatus::StripesAmbiguous: return "the stripes fit either laser: not attributed";
         case FrameStatus::FeaturesFound: return "pipe features found";
     }
     return "unknown frame status";

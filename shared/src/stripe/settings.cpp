@@ -36,8 +36,23 @@ SettingsCheck validate(const ExtractionSettings& s) {
     if (!in_range(s.min_peak_excess, 1, 326400)) {
         return refuse("min_peak_excess", "must be 1..326400 (1280 x 255) DN");
     }
-    if (!in_range(s.max_pipe_offset, 1, 1023)) {
-        return refuse("max_pipe_offset", "must be 1..1023 rows");
+    if (!in_range(s.min_depth_mm, 32, 8000)) {
+        return refuse("min_depth_mm", "must be 32..8000 mm");
+    }
+    if (!in_range(s.max_depth_mm, 32, 8000) || s.max_depth_mm <= s.min_depth_mm) {
+        return refuse("max_depth_mm", "must be 32..8000 mm and larger than min_depth_mm");
+    }
+    if (!in_range(s.max_seabed_step_mm, 1, 4000)) {
+        return refuse("max_seabed_step_mm", "must be 1..4000 mm");
+    }
+    if (!in_range(s.max_pipe_height_mm, 1, 4000)) {
+        return refuse("max_pipe_height_mm", "must be 1..4000 mm");
+    }
+    if (!in_range(s.ambiguity_ratio_q8, 1, 256)) {
+        return refuse("ambiguity_ratio_q8", "must be 1..256 (Q0.8 fraction)");
+    }
+    if (!in_range(s.hint_tolerance_mm, 1, 1000)) {
+        return refuse("hint_tolerance_mm", "must be 1..1000 mm");
     }
     if (!in_range(s.min_contrast, 1, 255)) {
         return refuse("min_contrast", "must be 1..255 DN");
@@ -63,27 +78,14 @@ SettingsCheck validate(const ExtractionSettings& s) {
     if (s.max_column_gap > 64) {
         return refuse("max_column_gap", "must be 0..64 columns");
     }
-    if (s.min_pipe_offset < 1) {
-        return refuse("min_pipe_offset", "must be 1..255 px");
-    }
     if (!in_range(s.min_pipe_columns, 2, s.image_width)) {
         return refuse("min_pipe_columns", "must be 2..image_width columns");
     }
-    const auto& lasers = s.layout.lasers;
-    for (const auto& laser : lasers) {
-        if (laser.nominal_row >= s.image_height) {
-            return refuse("layout.nominal_row", "must lie inside the image");
-        }
-        if (laser.pipe_side != PipeSide::Above && laser.pipe_side != PipeSide::Below) {
-            return refuse("layout.pipe_side", "must be Above or Below");
-        }
+    if (s.seabed_tolerance_mm < 1) {
+        return refuse("seabed_tolerance_mm", "must be 1..255 mm");
     }
-    const int separation = lasers[0].nominal_row > lasers[1].nominal_row ? lasers[0].nominal_row - lasers[1].nominal_row
-                                                                          : lasers[1].nominal_row - lasers[0].nominal_row;
-    if (separation <= s.max_pipe_offset) {
-        return refuse("max_pipe_offset",
-                      "must be smaller than the distance between the two lasers' nominal rows, or the stripes "
-                      "cannot be told apart");
+    if (s.min_pipe_height_mm < 1) {
+        return refuse("min_pipe_height_mm", "must be 1..255 mm");
     }
     return SettingsCheck{};
 }

@@ -3,94 +3,226 @@
 namespace slv::stripe {
 namespace {
 
-struct PeakGroup {
-    std::uint8_t first = 0;  // peak indices, inclusive
-    std::uint8_t last = 0;
-    std::int64_t depth = 0;  // summed depths (each < 2^25)
+constexpr std::int8_t kNone = -1;
+
+// Depth of every peak on each laser's sheet, -1 where that sheet cannot be imaged at the peak's
+// row. A row peak sums a whole row; its depth is taken at the middle column, or at a quarter of
+// the width where the sheet does not reach the middle.
+struct PeakDepths {
+    std::int32_t mm[2][kMaxRowPeaks];
 };
 
-int distance(int a, int b) { return a > b ? a - b : b - a; }
+PeakDepths peak_depths(const RowPeak* peaks, std::uint8_t count, const ExtractionSettings& s, const SheetGeometry& g) {
+    PeakDepths d{};
+    const std::int32_t columns[3] = {std::int32_t{s.image_width} / 2, std::int32_t{s.image_width} / 4,
+                                     std::int32_t{s.image_width} * 3 / 4};
+    for (int laser = 0; laser < 2; ++laser) {
+        for (std::uint8_t p = 0; p < count; ++p) {
+            d.mm[laser][p] = -1;
+            for (const std::int32_t u : columns) {
+                d.mm[laser][p] = sheet_depth_mm(g, s, laser, u << 8, std::int32_t{peaks[p].row} << 8);
+                if (d.mm[laser][p] >= 0) break;
+            }
+        }
+    }
+    return d;
+}
 
-StripeRegion region_of(const RowPeak* peaks, const PeakGroup& group, PipeSide side, const ExtractionSettings& s) {
-    StripeRegion region;
-    region.found = true;
-    const std::uint16_t upper = peaks[group.first].row;
-    const std::uint16_t lower = peaks[group.last].row;
-    region.has_pipe_peak = group.last > group.first;
-    if (side == PipeSide::Above) {
-        region.pipe_peak_row = upper;
-        region.seabed_peak_row = lower;
-    } else {
-        region.pipe_peak_row = lower;
-        region.seabed_peak_row = upper;
+struct Hypothesis {
+    std::int8_t seabed[2] = {kNone, kNone};  // peak index per laser
+    std::array<std::int8_t, kMaxRowPeaks> laser_of_peak{};
+    std::int64_t score = 0;  // summed depths of the explained peaks, < 8 * 2^25
+    std::uint8_t contested = 0;
+    bool valid = false;
+};
+
+std::int32_t distance(std::int32_t a, std::int32_t b) { return a > b ? a - b : b - a; }
+
+Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uint8_t count, const PeakDepths& d,
+                    const ExtractionSettings& s) {
+    Hypothesis h;
+    h.seabed[0] = a;
+    h.seabed[1] = b;
+    if ((a == kNone && b == kNone) || a == b) return h;
+    if ((a != kNone && d.mm[0][a] < 0) || (b != kNone && d.mm[1][b] < 0)) return h;
+    if (a != kNone && b != kNone && distance(d.mm[0][a], d.mm[1][b]) > s.max_seabed_step_mm) return h;
+    for (std::uint8_t p = 0; p < count; ++p) {
+        h.laser_of_peak[p] = kNone;
+        if (p == a || p == b) {
+            h.laser_of_peak[p] = p == a ? 0 : 1;
+            h.score += peaks[p].depth;
+            continue;
+        }
+        bool claims[2] = {false, false};
+        for (int laser = 0; laser < 2; ++laser) {
+            const std::int8_t seabed = h.seabed[laser];
+            if (seabed == kNone || d.mm[laser][p] < 0) continue;
+            const std::int32_t height = d.mm[laser][seabed] - d.mm[laser][p];
+            claims[laser] = height >= s.min_pipe_height_mm && height <= s.max_pipe_height_mm;
+        }
+        if (claims[0] && claims[1]) {
+            ++h.contested;
+        } else if (claims[0] || claims[1]) {
+            h.laser_of_peak[p] = claims[0] ? 0 : 1;
+            h.score += peaks[p].depth;
+        }
     }
-    if (!region.has_pipe_peak) {
-        region.pipe_peak_row = 0;
+    // The two lasers' peaks must occupy separate row intervals, or their regions cannot be split.
+    int first[2] = {-1, -1}, last[2] = {-1, -1};
+    for (std::uint8_t p = 0; p < count; ++p) {
+        const std::int8_t laser = h.laser_of_peak[p];
+        if (laser == kNone) continue;
+        if (first[laser] < 0) first[laser] = p;
+        last[laser] = p;
     }
-    const int top = int{upper} - s.region_half_width;
-    const int bottom = int{lower} + s.region_half_width;
-    region.rows.top = static_cast<std::uint16_t>(top < 0 ? 0 : top);
-    region.rows.bottom = static_cast<std::uint16_t>(bottom > s.image_height - 1 ? s.image_height - 1 : bottom);
-    return region;
+    if (first[0] >= 0 && first[1] >= 0 && !(last[0] < first[1] || last[1] < first[0])) return h;
+    h.valid = true;
+    return h;
+}
+
+// True if the two hypotheses give some peak to different lasers.
+bool conflict(const Hypothesis& x, const Hypothesis& y, std::uint8_t count) {
+    for (std::uint8_t p = 0; p < count; ++p) {
+        if (x.laser_of_peak[p] != kNone && y.laser_of_peak[p] != kNone && x.laser_of_peak[p] != y.laser_of_peak[p]) return true;
+    }
+    return false;
+}
+
+// Largest distance of the hypothesis' seabed depths from the hint, or -1 if the hint says nothing.
+std::int32_t hint_deviation(const Hypothesis& h, const PeakDepths& d, const DepthHint& hint) {
+    std::int32_t worst = -1;
+    for (int laser = 0; laser < 2; ++laser) {
+        if (h.seabed[laser] == kNone || hint.seabed_depth_mm[laser] < 0) continue;
+        const std::int32_t dev = distance(d.mm[laser][h.seabed[laser]], hint.seabed_depth_mm[laser]);
+        worst = dev > worst ? dev : worst;
+    }
+    return worst;
+}
+
+void build_regions(const Hypothesis& h, const RowPeak* peaks, std::uint8_t count, const PeakDepths& d,
+                   const ExtractionSettings& s, PeakAttribution& out) {
+    int first[2] = {-1, -1}, last[2] = {-1, -1};
+    for (std::uint8_t p = 0; p < count; ++p) {
+        const std::int8_t laser = h.laser_of_peak[p];
+        out.laser_of_peak[p] = laser;
+        if (laser == kNone) {
+            ++out.unattributed_peaks;
+            continue;
+        }
+        if (first[laser] < 0) first[laser] = p;
+        last[laser] = p;
+    }
+    out.contested_peaks = h.contested;
+    out.unattributed_peaks = static_cast<std::uint8_t>(out.unattributed_peaks - h.contested);
+    for (int laser = 0; laser < 2; ++laser) {
+        if (h.seabed[laser] == kNone) continue;
+        StripeRegion& r = out.regions[static_cast<std::size_t>(laser)];
+        const std::int8_t seabed = h.seabed[laser];
+        r.found = true;
+        r.seabed_peak_row = peaks[seabed].row;
+        r.seabed_depth_mm = d.mm[laser][seabed];
+        std::int32_t nearest = r.seabed_depth_mm;
+        for (std::uint8_t p = 0; p < count; ++p) {
+            if (h.laser_of_peak[p] != laser || p == seabed || d.mm[laser][p] >= nearest) continue;
+            nearest = d.mm[laser][p];
+            r.has_pipe_peak = true;
+            r.pipe_peak_row = peaks[p].row;
+        }
+        const int top = int{peaks[first[laser]].row} - s.region_half_width;
+        const int bottom = int{peaks[last[laser]].row} + s.region_half_width;
+        r.rows.top = static_cast<std::uint16_t>(top < 0 ? 0 : top);
+        r.rows.bottom = static_cast<std::uint16_t>(bottom > s.image_height - 1 ? s.image_height - 1 : bottom);
+    }
+    // Regions must not share rows: split an overlap halfway between the two lasers' nearest peaks.
+    StripeRegion& r0 = out.regions[0];
+    StripeRegion& r1 = out.regions[1];
+    if (r0.found && r1.found) {
+        const bool zero_above = last[0] < first[1];
+        StripeRegion& up = zero_above ? r0 : r1;
+        StripeRegion& down = zero_above ? r1 : r0;
+        if (up.rows.bottom >= down.rows.top) {
+            const int upper_last = peaks[last[zero_above ? 0 : 1]].row;
+            const int lower_first = peaks[first[zero_above ? 1 : 0]].row;
+            const auto middle = static_cast<std::uint16_t>((upper_last + lower_first) / 2);
+            up.rows.bottom = middle;
+            down.rows.top = static_cast<std::uint16_t>(middle + 1);
+        }
+    }
 }
 
 }  // namespace
 
-std::array<StripeRegion, 2> find_stripe_regions(const RowPeak* peaks, std::uint8_t count,
-                                                const ExtractionSettings& settings) {
-    std::array<StripeRegion, 2> regions{};
-    if (count == 0) {
-        return regions;
+const char* describe(Attribution attribution) {
+    switch (attribution) {
+        case Attribution::NoPeaks: return "no row peak either laser's sheet can produce";
+        case Attribution::Unique: return "peaks attributed to the lasers by the sheet geometry";
+        case Attribution::ResolvedByHint: return "peaks attributed with the help of the depth hint";
+        case Attribution::Ambiguous: return "the peaks fit either laser: not attributed";
     }
-    // Group neighbouring peaks.
-    std::array<PeakGroup, kMaxRowPeaks> groups{};
-    std::uint8_t group_count = 0;
-    for (std::uint8_t i = 0; i < count; ++i) {
-        if (group_count > 0 && peaks[i].row - peaks[groups[group_count - 1].last].row <= settings.max_pipe_offset) {
-            groups[group_count - 1].last = i;
-        } else {
-            groups[group_count++] = PeakGroup{i, i, 0};
+    return "unknown attribution";
+}
+
+PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const ExtractionSettings& settings,
+                                const SheetGeometry& geometry, const DepthHint& hint) {
+    PeakAttribution out;
+    out.laser_of_peak.fill(kNone);
+    if (count == 0) return out;
+    const PeakDepths d = peak_depths(peaks, count, settings, geometry);
+    // Every pair of seabed peaks (kNone: that laser has no stripe): at most 9 x 9 hypotheses.
+    constexpr int kMaxHypotheses = (kMaxRowPeaks + 1) * (kMaxRowPeaks + 1);
+    Hypothesis hypotheses[kMaxHypotheses];
+    int n = 0;
+    int best = -1;
+    for (int a = -1; a < count; ++a) {
+        for (int b = -1; b < count; ++b) {
+            const Hypothesis h = evaluate(static_cast<std::int8_t>(a), static_cast<std::int8_t>(b), peaks, count, d, settings);
+            if (!h.valid || h.score <= 0) continue;
+            hypotheses[n] = h;
+            if (best < 0 || h.score > hypotheses[best].score) best = n;
+            ++n;
         }
-        groups[group_count - 1].depth += peaks[i].depth;
     }
-    // The two deepest groups, in row order.
-    std::uint8_t a = 0;
-    for (std::uint8_t g = 1; g < group_count; ++g) {
-        if (groups[g].depth > groups[a].depth) {
-            a = g;
+    if (best < 0) {
+        out.unattributed_peaks = count;
+        return out;
+    }
+    // Rivals: attributions that give a peak to the other laser and explain nearly as much.
+    const std::int64_t threshold = hypotheses[best].score * settings.ambiguity_ratio_q8;  // < 2^28 * 2^9
+    bool rival = false;
+    for (int i = 0; i < n; ++i) {
+        rival = rival || (i != best && hypotheses[i].score * 256 >= threshold && conflict(hypotheses[i], hypotheses[best], count));
+    }
+    if (!rival) {
+        out.status = Attribution::Unique;
+        build_regions(hypotheses[best], peaks, count, d, settings, out);
+        return out;
+    }
+    // The hint keeps the contenders whose seabed lies within its tolerance; it decides only if the
+    // best of those has no conflicting contender left.
+    int chosen = -1;
+    for (int i = 0; i < n; ++i) {
+        const bool contender = i == best || hypotheses[i].score * 256 >= threshold;
+        const std::int32_t dev = hint_deviation(hypotheses[i], d, hint);
+        if (!contender || dev < 0 || dev > settings.hint_tolerance_mm) continue;
+        if (chosen < 0 || hypotheses[i].score > hypotheses[chosen].score) chosen = i;
+    }
+    bool decided = chosen >= 0;
+    for (int i = 0; i < n && decided; ++i) {
+        const bool contender = i == best || hypotheses[i].score * 256 >= threshold;
+        const std::int32_t dev = hint_deviation(hypotheses[i], d, hint);
+        if (contender && i != chosen && dev >= 0 && dev <= settings.hint_tolerance_mm &&
+            conflict(hypotheses[i], hypotheses[chosen], count)) {
+            decided = false;
         }
     }
-    std::uint8_t b = kMaxRowPeaks;  // none
-    for (std::uint8_t g = 0; g < group_count; ++g) {
-        if (g != a && (b == kMaxRowPeaks || groups[g].depth > groups[b].depth)) {
-            b = g;
-        }
+    if (!decided) {
+        out.status = Attribution::Ambiguous;
+        out.unattributed_peaks = count;
+        return out;
     }
-    const auto& lasers = settings.layout.lasers;
-    const std::uint8_t upper_laser = lasers[0].nominal_row <= lasers[1].nominal_row ? 0 : 1;
-    if (b == kMaxRowPeaks) {
-        // One stripe: the laser whose nominal row is nearest to its seabed segment.
-        const PeakGroup& g = groups[a];
-        const int middle = (int{peaks[g.first].row} + int{peaks[g.last].row}) / 2;
-        const std::uint8_t laser =
-            distance(middle, lasers[0].nominal_row) <= distance(middle, lasers[1].nominal_row) ? 0 : 1;
-        regions[laser] = region_of(peaks, g, lasers[laser].pipe_side, settings);
-        return regions;
-    }
-    const PeakGroup& upper = groups[a < b ? a : b];
-    const PeakGroup& lower = groups[a < b ? b : a];
-    const auto lower_laser = static_cast<std::uint8_t>(1 - upper_laser);
-    StripeRegion& up = regions[upper_laser];
-    StripeRegion& down = regions[lower_laser];
-    up = region_of(peaks, upper, lasers[upper_laser].pipe_side, settings);
-    down = region_of(peaks, lower, lasers[lower_laser].pipe_side, settings);
-    // Regions must not share rows: split an overlap halfway between the two groups' nearest peaks.
-    if (up.rows.bottom >= down.rows.top) {
-        const auto middle = static_cast<std::uint16_t>((peaks[upper.last].row + peaks[lower.first].row) / 2);
-        up.rows.bottom = middle;
-        down.rows.top = static_cast<std::uint16_t>(middle + 1);
-    }
-    return regions;
+    out.status = Attribution::ResolvedByHint;
+    build_regions(hypotheses[chosen], peaks, count, d, settings, out);
+    return out;
 }
 
 }  // namespace slv::stripe

@@ -141,8 +141,19 @@ const char* describe(CompactLookupStatus status) {
     return "unknown lookup status";
 }
 
-CompactLookupStatus lookup_point(const CompactSheetTable& table, std::int32_t u_q8, std::int32_t v_q8,
-                                 features::Point3Q16& out) {
+namespace {
+
+// The cell of pixel (u_q8, v_q8) and the bilinear weights of its four nodes.
+struct CellWeights {
+    const CompactNode* a;
+    const CompactNode* b;
+    const CompactNode* c;
+    const CompactNode* d;
+    std::int64_t wa, wb, wc, wd;
+    int shift;
+};
+
+CompactLookupStatus find_cell(const CompactSheetTable& table, std::int32_t u_q8, std::int32_t v_q8, CellWeights& cell) {
     const int su = table.step_u_log2 + 8, sv = table.step_v_log2 + 8;  // cell size, Q8 log2
     const std::int32_t v_rel = v_q8 - (std::int32_t{table.first_row} << 8);
     if (u_q8 < 0 || v_rel < 0 || u_q8 > (std::int32_t{table.image_width} - 1) * 256 ||
@@ -161,16 +172,43 @@ CompactLookupStatus lookup_point(const CompactSheetTable& table, std::int32_t u_
     }
     const std::int64_t size_u = std::int64_t{1} << su, size_v = std::int64_t{1} << sv;
     const std::int64_t fu = u_q8 - (i << su), fv = v_rel - (j << sv);  // 0..size
-    const CompactNode& a = table.nodes[j * table.nodes_u + i];
-    const CompactNode& b = table.nodes[j * table.nodes_u + i + 1];
-    const CompactNode& c = table.nodes[(j + 1) * table.nodes_u + i];
-    const CompactNode& d = table.nodes[(j + 1) * table.nodes_u + i + 1];
-    if (a.w_q36 <= 0 || b.w_q36 <= 0 || c.w_q36 <= 0 || d.w_q36 <= 0) return CompactLookupStatus::Hole;
-    const std::int64_t wa = (size_u - fu) * (size_v - fv), wb = fu * (size_v - fv), wc = (size_u - fu) * fv, wd = fu * fv;
-    const int shift = su + sv;
-    const std::int64_t s = shift_round(wa * a.s_q30 + wb * b.s_q30 + wc * c.s_q30 + wd * d.s_q30, shift);
-    const std::int64_t t = shift_round(wa * a.t_q30 + wb * b.t_q30 + wc * c.t_q30 + wd * d.t_q30, shift);
-    const std::int64_t w = shift_round(wa * a.w_q36 + wb * b.w_q36 + wc * c.w_q36 + wd * d.w_q36, shift);
+    cell.a = &table.nodes[j * table.nodes_u + i];
+    cell.b = &table.nodes[j * table.nodes_u + i + 1];
+    cell.c = &table.nodes[(j + 1) * table.nodes_u + i];
+    cell.d = &table.nodes[(j + 1) * table.nodes_u + i + 1];
+    if (cell.a->w_q36 <= 0 || cell.b->w_q36 <= 0 || cell.c->w_q36 <= 0 || cell.d->w_q36 <= 0) return CompactLookupStatus::Hole;
+    cell.wa = (size_u - fu) * (size_v - fv);
+    cell.wb = fu * (size_v - fv);
+    cell.wc = (size_u - fu) * fv;
+    cell.wd = fu * fv;
+    cell.shift = su + sv;
+    return CompactLookupStatus::Ok;
+}
+
+std::int64_t interpolate(const CellWeights& k, std::int32_t CompactNode::*field) {
+    return shift_round(k.wa * (k.a->*field) + k.wb * (k.b->*field) + k.wc * (k.c->*field) + k.wd * (k.d->*field), k.shift);
+}
+
+}  // namespace
+
+CompactLookupStatus lookup_sheet(const CompactSheetTable& table, std::int32_t u_q8, std::int32_t v_q8, SheetCoordinates& out) {
+    CellWeights cell{};
+    const CompactLookupStatus status = find_cell(table, u_q8, v_q8, cell);
+    if (status != CompactLookupStatus::Ok) return status;
+    // Interpolated values stay within the range of the four nodes: int32.
+    out.s_q30 = static_cast<std::int32_t>(interpolate(cell, &CompactNode::s_q30));
+    out.w_q36 = static_cast<std::int32_t>(interpolate(cell, &CompactNode::w_q36));
+    return CompactLookupStatus::Ok;
+}
+
+CompactLookupStatus lookup_point(const CompactSheetTable& table, std::int32_t u_q8, std::int32_t v_q8,
+                                 features::Point3Q16& out) {
+    CellWeights cell{};
+    const CompactLookupStatus status = find_cell(table, u_q8, v_q8, cell);
+    if (status != CompactLookupStatus::Ok) return status;
+    const std::int64_t s = interpolate(cell, &CompactNode::s_q30);
+    const std::int64_t t = interpolate(cell, &CompactNode::t_q30);
+    const std::int64_t w = interpolate(cell, &CompactNode::w_q36);
     // z (Q16) = 2^52 / w, rounded; |c| < 8192 mm in Q16 needs z_q16 <= 2^29 - 1, i.e. w > 2^23.
     if (w <= (std::int64_t{1} << 23)) return CompactLookupStatus::OutOfRange;
     const std::int64_t z = ((std::int64_t{1} << 52) + w / 2) / w;

@@ -15,6 +15,7 @@
 namespace {
 
 slv::stripe::StripeExtractor extractor;  // static: about 150 KiB
+slv::triangulation::CompactSheetTable sheet_tables[2];
 
 // The floor: read every byte of the frame once and add it up.
 [[gnu::noinline]] std::uint32_t sum_all_bytes(const std::uint8_t* p, std::size_t n) {
@@ -47,7 +48,13 @@ int main(int argc, char** argv) {
     const std::string frame_path =
         ref.rfind("golden:", 0) == 0 ? dir + "/" + ref.substr(7) : std::string(SLV_REFERENCE_DIR) + "/" + ref.substr(10);
     slv::test::golden::Frame frame;
-    if (!slv::test::golden::read_pgm(frame_path, frame) || !extractor.configure(settings).ok) {
+    std::string table1;
+    std::string table2;
+    const bool tables = slv::test::golden::parse_tables(expected, table1, table2) &&
+                        slv::test::golden::read_table(dir + "/" + table1, sheet_tables[0]) &&
+                        slv::test::golden::read_table(dir + "/" + table2, sheet_tables[1]);
+    const slv::stripe::SheetGeometry geometry{{&sheet_tables[0], &sheet_tables[1]}};
+    if (!tables || !slv::test::golden::read_pgm(frame_path, frame) || !extractor.configure(settings, geometry).ok) {
         std::printf("cannot read %s or configure\n", frame_path.c_str());
         return 1;
     }

@@ -1,18 +1,27 @@
 #pragma once
-// Extraction settings that follow from the calibration: where each laser's stripe lies, on which
-// side of it a pipe appears, and how far a pipe can move it. Which row peaks lie on the pipe is
-// derived here from how the lasers are mounted, never assumed.
+// Extraction settings and sheet geometry that follow from the calibration alone: the depth range
+// over which both lasers' stripes are in the image, the largest depth step between the two
+// stripes on one seabed, and the compact sheet tables that tell, for every pixel, whether and at
+// what depth each laser's sheet can be seen there. No working distance is assumed anywhere.
+#include <array>
+#include <memory>
 #include <optional>
 
 #include "slv/optics/sensor_geometry.hpp"
 #include "slv/stripe/settings.hpp"
+#include "slv/stripe/sheet_geometry.hpp"
+#include "slv/triangulation/compact_sheet_table.hpp"
 
 namespace slv::calibration {
 
-struct SurveyGeometry {
-    double working_distance_mm = 450.0;  // camera to seabed along the optical axis
-    double max_pipe_height_mm = 100.0;   // tallest pipe (diameter, plus burial margin) to expect
+// Depths (camera z, mm) between which the central rays of both lasers are imaged inside the frame,
+// capped at kMaxExtractionDepthMm (the compact tables' stated accuracy ends there).
+struct DepthRange {
+    double min_mm = 0.0;
+    double max_mm = 0.0;
 };
+inline constexpr double kMaxExtractionDepthMm = 1200.0;
+inline constexpr double kMaxSeabedTiltDeg = 30.0;  // seabed slope plus roll or pitch the settings allow for
 
 // The image row where laser `laser` (0 = laser 1) meets a plane perpendicular to the optical axis
 // at `depth_mm`, for its central ray, through the port. Empty if the ray misses the plane or its
@@ -20,9 +29,22 @@ struct SurveyGeometry {
 [[nodiscard]] std::optional<double> stripe_row_at_depth(const optics::SensorGeometry& sensor, int laser,
                                                         double depth_mm);
 
-// `base` with image size, layout, max_pipe_offset and region_half_width derived from the sensor
-// and the survey. Empty if a laser's stripe is not in the image at the working distance.
-[[nodiscard]] std::optional<stripe::ExtractionSettings> derive_extraction_settings(
-    const optics::SensorGeometry& sensor, const SurveyGeometry& survey, stripe::ExtractionSettings base = {});
+// Empty if there is no depth at which both stripes are in the image.
+[[nodiscard]] std::optional<DepthRange> visible_depth_range(const optics::SensorGeometry& sensor);
+
+// What the extraction needs from a calibration: its settings and both sheet tables (about 50 KB:
+// keep it on the heap). `geometry()` points into this object.
+struct ExtractionSetup {
+    stripe::ExtractionSettings settings;
+    std::array<triangulation::CompactSheetTable, 2> tables;
+    DepthRange depth_range;
+    [[nodiscard]] stripe::SheetGeometry geometry() const { return stripe::SheetGeometry{{&tables[0], &tables[1]}}; }
+};
+
+// `base` with image size, depth range, seabed step and region size derived from the sensor, and
+// the sheet tables over that depth range. Throws std::invalid_argument saying what in the
+// calibration makes extraction impossible (a stripe never in the image, a sheet not seen).
+[[nodiscard]] std::unique_ptr<ExtractionSetup> derive_extraction_setup(const optics::SensorGeometry& sensor,
+                                                                       stripe::ExtractionSettings base = {});
 
 }  // namespace slv::calibration

@@ -29,7 +29,9 @@ struct CloudJobSettings {
     VehiclePoseAt vehicle_pose;
     std::string pose_description = "ground truth (.slvgt)";
     std::optional<calibration::SensorCalibration> calibration;  // overrides the recording's
-    double camera_to_seabed_mm = 0.0;  // 0: from the recording's scene, else 450 mm
+    // The extraction needs no working distance. A camera-to-seabed depth (mm, from the DVL) may be
+    // given as a hint for frames whose stripes fit either laser; 0: none.
+    double camera_to_seabed_hint_mm = 0.0;
     // The exposure's middle is the pose's time (the vehicle moves during the exposure).
     bool pose_at_mid_exposure = true;
 };

@@ -15,17 +15,24 @@
 #include "slv/stripe/row_peaks.hpp"
 #include "slv/stripe/run_components.hpp"
 #include "slv/stripe/settings.hpp"
+#include "slv/stripe/sheet_geometry.hpp"
 #include "slv/stripe/stripe_regions.hpp"
 
 namespace slv::stripe {
 
 class StripeExtractor {
 public:
-    // Takes the settings if they are valid; otherwise keeps the previous ones (or none).
-    SettingsCheck configure(const ExtractionSettings& settings);
+    // Takes the settings and the sheet geometry (the caller keeps the tables alive) if they are
+    // valid together; otherwise keeps the previous ones (or none). Forgets the previous frames.
+    SettingsCheck configure(const ExtractionSettings& settings, const SheetGeometry& geometry);
+
+    // The camera-to-seabed depth along the optical axis from outside (the DVL's altitude through
+    // the mounting), mm; 0 clears it. Only ever used to decide an ambiguous attribution.
+    void set_seabed_hint(std::uint16_t depth_mm) { external_hint_mm_ = depth_mm; }
 
     // Extracts both stripes of a frame of the configured size. The result stays valid until the
-    // next call.
+    // next call. Without an outside hint, the last attributed frame's seabed (within
+    // hint_max_age_frames) is the hint.
     const FrameResult& extract(const image::ImageView& frame);
 
     [[nodiscard]] const FrameResult& result() const { return result_; }
@@ -34,14 +41,22 @@ public:
     [[nodiscard]] const std::int32_t* second_difference() const { return second_difference_.data(); }
 
 private:
-    void extract_stripe(const image::ImageView& frame, const StripeRegion& region, PipeSide pipe_side,
-                        StripeProfile& profile);
+    void extract_stripe(const image::ImageView& frame, const StripeRegion& region,
+                        const triangulation::CompactSheetTable& sheet, StripeProfile& profile);
+    [[nodiscard]] DepthHint current_hint() const;
     void summarise();
 
     // All-zero bytes until configure(): every member of the object is then zero-initialised, so a
     // static extractor lives in .bss instead of taking its size in flash as an initialised copy.
     ExtractionSettings settings_ = std::bit_cast<ExtractionSettings>(std::array<std::uint8_t, sizeof(ExtractionSettings)>{});
     bool configured_ = false;
+    SheetGeometry geometry_{};
+    std::uint16_t external_hint_mm_ = 0;
+    // The last attributed frame's seabed depths (valid once have_previous_), and frames since.
+    // Zero-initialised like everything here, so a static extractor stays in .bss.
+    bool have_previous_ = false;
+    std::int32_t previous_seabed_mm_[2] = {0, 0};
+    std::uint32_t frames_since_attributed_ = 0;
     std::array<std::uint32_t, image::kMaxHeight> row_sums_{};
     std::array<std::int32_t, image::kMaxHeight> second_difference_{};
     Histogram histogram_{};

@@ -1,48 +1,81 @@
 #pragma once
-// Splits a stripe's centre profile into continuous pieces, tells which pieces lie on the pipe, and
-// finds the pipe segment whose two ends are eq. 5's boundary feature points.
+// Splits a stripe's centre profile into continuous pieces, finds the seabed under the stripe and
+// the pieces raised above it, and the pipe segment whose two ends are eq. 5's boundary points.
+//
+// Every centre is first put on the laser's sheet: (s, w) = (x/z, 1/z) from the calibration's
+// compact sheet table. On a sheet, a seabed plane is a straight line w = w0 + b (s - s0) (exactly
+// for a planar sheet, to a fraction of a millimetre for the refracted one), however refraction
+// bows the stripe in the image and roll, pitch or slope tilt it. So the seabed is found as the
+// line that most pieces lie on with no piece behind it, on both sides of a pipe, and a piece is
+// raised when it lies min_pipe_height_mm or more in front of that line.
 #include <array>
 #include <cstdint>
 
 #include "slv/stripe/column_centres.hpp"
 #include "slv/stripe/result.hpp"
 #include "slv/stripe/settings.hpp"
+#include "slv/triangulation/compact_sheet_table.hpp"
 
 namespace slv::stripe {
+
+enum class PieceClass : std::uint8_t {
+    Seabed,        // on the seabed line
+    Raised,        // min_pipe_height_mm or more in front of it: the pipe
+    Between,       // in front of the seabed, but less than min_pipe_height_mm (a stone, a low edge)
+    BehindSeabed,  // behind the seabed line: not this laser's seabed (dropped, counted)
+};
 
 struct StripePiece {
     std::uint16_t first = 0;  // columns, inclusive
     std::uint16_t last = 0;
-    std::uint16_t columns = 0;     // valid columns in the piece
-    bool on_pipe = false;
+    std::uint16_t columns = 0;  // columns with a centre on this laser's sheet
+    PieceClass piece_class = PieceClass::Seabed;
+    // Fit sums in s' = s >> 14 (Q16) and w' = w >> 12 (Q24 per mm): |s'| < 2^16, w' < 2^19
+    // (z > 32 mm); over <= 1280 columns sums of s'^2 < 2^43 and of s' w' < 2^46.
+    std::int64_t sum_s = 0, sum_w = 0, sum_ss = 0, sum_sw = 0;
+    std::int32_t s_first = 0, s_last = 0;  // s' of the first and last columns
 };
 
 struct PieceSettings {
     std::uint8_t piece_jump = 3;       // px
     std::uint8_t max_column_gap = 8;   // columns
-    std::uint8_t min_pipe_offset = 6;  // px
     std::uint16_t min_pipe_columns = 16;
-    PipeSide pipe_side = PipeSide::Above;
-    std::int32_t seabed_row_q8 = 0;    // where the stripe lies off the pipe (Q23.8)
-    bool pipe_expected = false;        // eq. 4 found a pipe region for this stripe
+    std::uint8_t seabed_tolerance_mm = 4;
+    std::uint8_t min_pipe_height_mm = 10;
+    std::uint16_t min_depth_mm = 250;
+    std::uint16_t max_depth_mm = 1200;
+    std::int32_t seabed_depth_mm = -1;  // the seabed peak's depth: a starting line (-1: none)
 };
 
 inline constexpr std::uint8_t kMaxPieces = 64;
 
+// The seabed line in (s', w'): w' = w0 + slope (s' - s0), slope Q16.
+struct SeabedLine {
+    bool found = false;
+    std::int32_t s0 = 0;
+    std::int32_t w0 = 0;
+    std::int64_t slope_q16 = 0;
+    [[nodiscard]] std::int64_t at(std::int32_t s) const { return w0 + ((std::int64_t{s} - s0) * slope_q16) / 65536; }
+};
+
 struct PipeSearch {
     StripeStatus status = StripeStatus::NotFound;
     PipeSegment segment{};
+    SeabedLine seabed{};
+    std::uint16_t columns_off_sheet = 0;  // centres this laser's sheet cannot image within the depth range
+    std::uint8_t pieces_behind_seabed = 0;
     std::uint8_t piece_count = 0;
     std::array<StripePiece, kMaxPieces> pieces{};
+    // Sheet coordinates of each column's centre (s' and w' as in StripePiece), valid where on_sheet.
+    std::array<std::int32_t, image::kMaxWidth> s{};
+    std::array<std::int32_t, image::kMaxWidth> w{};
+    std::array<bool, image::kMaxWidth> on_sheet{};
 };
 
-// Pieces break where neighbouring valid columns differ by more than piece_jump or are separated by
-// more than max_column_gap columns without a centre. The seabed is a line fitted to the columns
-// near the seabed row (so a rolled, tilted stripe is still one seabed). A piece is on the pipe if
-// it lies on average at least min_pipe_offset towards the pipe side of that line. The pipe segment spans the
-// widest run of consecutive pipe pieces with no seabed piece between them. Writes each valid
-// column's class into `classes`.
-void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const PieceSettings& settings,
-                       PipeSearch& search, std::array<ColumnClass, image::kMaxWidth>& classes);
+// Classifies every centre of one laser's stripe and finds its pipe segment: the widest run of
+// consecutive raised pieces. Writes each column's class into `classes` (None for a centre not on
+// the sheet or behind the seabed).
+void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const triangulation::CompactSheetTable& sheet,
+                       const PieceSettings& settings, PipeSearch& search, std::array<ColumnClass, image::kMaxWidth>& classes);
 
 }  // namespace slv::stripe

@@ -6,6 +6,7 @@
 #include "slv/features/feature_check.hpp"
 #include "slv/image/image_view.hpp"
 #include "slv/stripe/row_peaks.hpp"
+#include "slv/stripe/stripe_regions.hpp"
 
 namespace slv::stripe {
 
@@ -16,7 +17,7 @@ enum class ColumnClass : std::uint8_t {
 };
 
 enum class StripeStatus : std::uint8_t {
-    NotFound,          // no peak of T for this laser, or no contrast in its region
+    NotFound,          // no peak of T attributed to this laser, or no contrast in its region
     TooFragmented,     // more stripe pieces than the piece table holds: not trusted
     NoPipe,            // stripe found, no pipe segment on it
     PipeAtImageEdge,   // pipe segment runs into the image border: its end is not seen
@@ -34,6 +35,7 @@ enum class FrameStatus : std::uint8_t {
     PipeAtImageEdge,   // a pipe segment runs into the image border
     PipeBeyondRegion,  // a pipe segment leaves its eq. 4 region
     StripeUnreliable,  // a stripe was too fragmented to trust
+    StripesAmbiguous,  // the stripes fit either laser's sheet: nothing attributed (see attribution)
     FeaturesFound,     // four boundary points and their centroid are valid
 };
 
@@ -58,6 +60,11 @@ struct StripeProfile {
     std::uint16_t blobs_kept = 0;
     std::uint16_t blobs_removed = 0;     // removed by the area filter
     std::uint16_t valid_columns = 0;
+    // Dropped, never silently: centres in the region that this laser's sheet cannot image within
+    // the depth range (another laser's light, clutter), and pieces behind the seabed line.
+    std::uint16_t columns_off_sheet = 0;
+    std::uint8_t pieces_behind_seabed = 0;
+    std::int32_t seabed_peak_depth_mm = 0;  // depth of the seabed peak on this sheet (attribution); 0: none
     PipeSegment pipe{};                  // valid if status is PipeFound, PipeAtImageEdge or PipeBeyondRegion
 
     // Per column u. centre_v_q8: row of the gray-gravity centre, Q23.8 (1/256 px; integer v is a
@@ -80,6 +87,11 @@ struct FrameResult {
     std::uint16_t roi_bottom = 0;
     std::uint8_t peak_count = 0;    // minima of T in the ROI, top to bottom
     std::array<std::uint16_t, kMaxRowPeaks> peak_rows{};
+    // Which laser each peak was given to (0, 1; -1: none), and how the attribution was decided.
+    std::array<std::int8_t, kMaxRowPeaks> peak_laser{};
+    Attribution attribution = Attribution::NoPeaks;
+    std::uint8_t unattributed_peaks = 0;  // peaks no laser explains: dropped
+    std::uint8_t contested_peaks = 0;     // raised peaks either laser could claim: dropped
     std::array<StripeProfile, 2> stripes{};  // [0] laser 1, [1] laser 2
 
     // Eq. 5's four image points (p1l, p1r, p2l, p2r) and eq. 8's centroid; valid if FeaturesFound.

@@ -5,23 +5,6 @@
 
 namespace slv::stripe {
 
-// Where a stripe's segment on the pipe lies in the image relative to its segment on the seabed.
-// It follows from how the laser is mounted (paper Fig. 4 has both pipe segments above: "first and
-// third" peak); a converging mounting puts one of them below. Derived from the calibration.
-enum class PipeSide : std::uint8_t { Above, Below };  // Above = smaller row index v
-
-struct LaserStripeLayout {
-    PipeSide pipe_side = PipeSide::Above;
-    // Row of this laser's stripe on a flat seabed at the working distance. Only used to tell which
-    // laser a lone stripe belongs to, and which stripe is the upper one.
-    std::uint16_t nominal_row = 0;
-};
-
-// [0] is laser 1, [1] is laser 2 (the numbering of eq. 5).
-struct StripeLayout {
-    std::array<LaserStripeLayout, 2> lasers{{{PipeSide::Above, 670}, {PipeSide::Above, 350}}};
-};
-
 struct ExtractionSettings {
     std::uint16_t image_width = 1280;   // px, 16..1280
     std::uint16_t image_height = 1024;  // px, 16..1024
@@ -36,9 +19,24 @@ struct ExtractionSettings {
     std::uint16_t min_peak_separation = 8;  // rows, 1..255
     // A row is a peak when its sum exceeds the mean of its 2n neighbours by this much.
     std::uint32_t min_peak_excess = 1500;  // DN (sum over a row), 1..326400
-    // Largest image offset between a stripe's pipe and seabed segments; peaks farther apart
-    // belong to different stripes.
-    std::uint16_t max_pipe_offset = 160;  // rows, 1..1023
+    // Depth range (camera z, mm) in which both laser sheets are seen: derived from the calibration.
+    // A centre is attributed to a laser only where that laser's sheet images it at a depth inside
+    // this range (its compact sheet table has a cell there). 32..8000 mm, min < max.
+    std::uint16_t min_depth_mm = 250;
+    std::uint16_t max_depth_mm = 1200;
+    // Largest depth difference between the two lasers' seabed stripes (seabed slope, roll and
+    // pitch over the distance between the sheets): larger differences are not one seabed. 1..4000 mm.
+    std::uint16_t max_seabed_step_mm = 120;
+    // A row peak farther than this in front of a laser's seabed is not that laser's pipe. 1..4000 mm.
+    std::uint16_t max_pipe_height_mm = 400;
+    // A second attribution of the row peaks to the lasers that explains at least this fraction of
+    // what the best one explains makes the frame ambiguous (Q0.8, 1..256; 256: only exact ties).
+    std::uint16_t ambiguity_ratio_q8 = 224;
+    // How far the seabed may be from a depth hint (the DVL's, or the previous frame's seabed) for
+    // the hint to decide an ambiguous attribution, mm 1..1000; and for how many frames the
+    // previous frame's seabed stays a hint (0: never).
+    std::uint16_t hint_tolerance_mm = 60;
+    std::uint8_t hint_max_age_frames = 10;
 
     // Segmentation inside a stripe region.
     std::uint8_t min_contrast = 16;       // DN: Otsu's two class means must differ by this, 1..255
@@ -55,10 +53,13 @@ struct ExtractionSettings {
     // Splitting a stripe's centre profile into pieces and finding its pipe segment.
     std::uint8_t piece_jump = 3;          // px: a larger step between neighbouring columns starts a piece, 1..64
     std::uint8_t max_column_gap = 8;      // columns without a centre tolerated inside a piece, 0..64
-    std::uint8_t min_pipe_offset = 6;     // px: displacement towards the pipe side that puts a piece on the pipe, 1..255
     std::uint16_t min_pipe_columns = 16;  // columns: shortest pipe segment accepted, 2..1280
-
-    StripeLayout layout{};
+    // The seabed under a stripe is a straight line in the sheet's (s = x/z, w = 1/z): the image of
+    // a plane on that sheet, with refraction, roll, pitch and slope. Columns within this distance
+    // (along z) of the line are seabed, 1..255 mm.
+    std::uint8_t seabed_tolerance_mm = 4;
+    // A piece at least this much nearer than the seabed is raised: the pipe, 1..255 mm.
+    std::uint8_t min_pipe_height_mm = 10;
 };
 
 // Result of checking settings: ok, or the field at fault and why.

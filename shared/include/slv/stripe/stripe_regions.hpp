@@ -1,28 +1,54 @@
 #pragma once
-// Eq. 4: from the minima of T to each laser's stripe region, and which minimum is its pipe segment.
+// Eq. 4: from the minima of T to each laser's stripe region. Which laser a minimum (a row peak)
+// belongs to, and whether it is that laser's seabed or a raised surface, follows from the
+// calibration's geometry (SheetGeometry), never from distances between peaks: a peak can be laser
+// l's only where l's sheet is imaged at a depth inside the range, the two lasers' seabed peaks lie
+// at nearly the same depth, and a pipe peak is nearer than its laser's seabed by at least
+// min_pipe_height_mm and at most max_pipe_height_mm.
 #include <array>
 #include <cstdint>
 
 #include "slv/stripe/row_peaks.hpp"
 #include "slv/stripe/settings.hpp"
+#include "slv/stripe/sheet_geometry.hpp"
 
 namespace slv::stripe {
 
 struct StripeRegion {
     bool found = false;
     bool has_pipe_peak = false;
-    std::uint16_t pipe_peak_row = 0;    // v_l1 / v_l2 of eq. 4
+    std::uint16_t pipe_peak_row = 0;    // v_l1 / v_l2 of eq. 4: the nearest raised peak (valid if has_pipe_peak)
     std::uint16_t seabed_peak_row = 0;
-    RowRange rows{};                    // both segments' regions [v - h_t, v + h_t], joined
+    std::int32_t seabed_depth_mm = -1;  // depth of the seabed peak on this laser's sheet
+    RowRange rows{};                    // the peaks' regions [v - h_t, v + h_t], joined
 };
 
-// Peaks (sorted by row) closer than max_pipe_offset form one stripe's group; the two deepest groups
-// are the two stripes, the upper one belongs to the laser with the smaller nominal row, a lone one
-// to the laser whose nominal row is nearest. In a group, the outermost peak on the laser's pipe
-// side is the pipe segment, the outermost on the other side the seabed segment (paper Fig. 4:
-// "first and third" for a parallel mounting). Regions of the two stripes never overlap.
-// Returns the regions of laser 1 ([0]) and laser 2 ([1]).
-[[nodiscard]] std::array<StripeRegion, 2> find_stripe_regions(const RowPeak* peaks, std::uint8_t count,
-                                                              const ExtractionSettings& settings);
+enum class Attribution : std::uint8_t {
+    NoPeaks,         // no row peak that either laser's sheet can produce
+    Unique,          // one attribution explains the peaks clearly better than any other
+    ResolvedByHint,  // several did; the depth hint (DVL altitude or the previous frame) chose one
+    Ambiguous,       // several did and nothing tells them apart: no stripe is attributed
+};
+[[nodiscard]] const char* describe(Attribution attribution);
+
+// A seabed depth per laser that an ambiguous attribution may be checked against; -1: none.
+struct DepthHint {
+    std::int32_t seabed_depth_mm[2] = {-1, -1};
+};
+
+struct PeakAttribution {
+    Attribution status = Attribution::NoPeaks;
+    std::array<StripeRegion, 2> regions{};      // [0] laser 1, [1] laser 2
+    std::array<std::int8_t, kMaxRowPeaks> laser_of_peak{};  // 0, 1, or -1 (not attributed)
+    std::uint8_t unattributed_peaks = 0;  // peaks no laser explains (clutter, a surface beyond the range)
+    std::uint8_t contested_peaks = 0;     // raised peaks both lasers could claim: left to neither
+};
+
+// Peaks sorted by row. Hypotheses: laser 1's seabed peak a and laser 2's b (or none); every other
+// peak goes to the laser for which it is a raised surface (to neither if both or none could claim
+// it); the two lasers' peaks may not interleave in rows (their regions could not be separated).
+// A hypothesis scores the summed depths of the peaks it explains.
+[[nodiscard]] PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const ExtractionSettings& settings,
+                                              const SheetGeometry& geometry, const DepthHint& hint);
 
 }  // namespace slv::stripe

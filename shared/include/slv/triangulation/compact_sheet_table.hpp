@@ -85,6 +85,17 @@ inline constexpr unsigned kCompactNodeBytes = 12;
 [[nodiscard]] const char* describe(CompactTableProblem problem);
 [[nodiscard]] const char* describe(CompactLookupStatus status);
 
+// The sheet coordinates of pixel (u_q8, v_q8) without the division to a point: s = x / z (Q1.30)
+// and w = 1 / z, interpolated as lookup_point does. The extraction classifies stripe
+// centres with these (a seabed is a straight line in (s, w) on each sheet); `out` is written only
+// when the status is Ok (OutOfRange is never returned: every w > 0 of the table is kept).
+struct SheetCoordinates {
+    std::int32_t s_q30;
+    std::int32_t w_q36;
+};
+[[nodiscard]] CompactLookupStatus lookup_sheet(const CompactSheetTable& table, std::int32_t u_q8, std::int32_t v_q8,
+                                               SheetCoordinates& out);
+
 // The camera-frame point of pixel (u_q8, v_q8); `out` is written only when the status is Ok.
 [[nodiscard]] CompactLookupStatus lookup_point(const CompactSheetTable& table, std::int32_t u_q8, std::int32_t v_q8,
                                                features::Point3Q16& out);
