@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -278,4 +279,14 @@ TEST_CASE("The default sensor's stripes are in the image at the 45 cm working di
     CHECK(setup->settings.min_depth_mm < 450);
     CHECK(setup->settings.max_depth_mm > 450);
     CHECK(slv::stripe::check_geometry(setup->geometry(), setup->settings) == slv::stripe::GeometryProblem::None);
+}
+
+TEST_CASE("A calibration whose laser never reaches the image is refused, saying why", "[calibration]") {
+    SensorCalibration cal = default_calibration();
+    // Laser 2 aimed 60 deg outwards, away from the camera's view: its stripe is never in the image.
+    auto& laser = cal.geometry.lasers[1];
+    const double outwards = laser.origin_mm.y() < 0.0 ? -1.0 : 1.0;
+    laser.central_dir = Eigen::Vector3d(0.0, outwards * std::sin(std::numbers::pi / 3.0), std::cos(std::numbers::pi / 3.0));
+    REQUIRE_THROWS_AS(derive_extraction_setup(cal.geometry), std::invalid_argument);
+    REQUIRE_THROWS_WITH(derive_extraction_setup(cal.geometry), Catch::Contains("both lasers' stripes"));
 }

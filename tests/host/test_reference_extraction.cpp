@@ -3,6 +3,7 @@
 // distance: the extraction attributes the stripes to the lasers by the calibration's sheets).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -75,14 +76,20 @@ double middle_row(const Case& c, int laser) {
     return -1.0;
 }
 
-// The ground-truth seabed row of a laser at the image border (column 20), where no pipe is.
-double border_seabed_row(const Case& c, int laser) {
+// The rows the ground truth puts a laser's stripe at off the pipe (seabed, plate): it curves slightly.
+struct RowRange {
+    double top = 1e9;
+    double bottom = -1e9;
+};
+RowRange seabed_rows(const Case& c, int laser) {
+    RowRange r;
     for (const auto& g : c.frame.ground_truth) {
-        if (g.laser == laser && g.object_type == "seabed" && std::lround(g.u) == 20) {
-            return g.v;
+        if (g.laser == laser && g.object_type != "pipe") {
+            r.top = std::min(r.top, g.v);
+            r.bottom = std::max(r.bottom, g.v);
         }
     }
-    return -1.0;
+    return r;
 }
 
 }  // namespace
@@ -143,21 +150,23 @@ TEST_CASE("reference frames: the row peaks are attributed to the laser whose str
         REQUIRE((up > 0 || down > 0));
         return up > 0 && up < at;
     };
-    const auto check_attribution = [](const Case& c, const stripe::FrameResult& r, const double seabed_rows[2],
-                                      double tolerance) {
+    // Each laser's seabed peak lies on that laser's true stripe rows (within a row), its region holds them.
+    const auto check_attribution = [](const Case& c, const stripe::FrameResult& r) {
         INFO(c.frame.case_name << ": " << stripe::describe(r.status) << ", " << stripe::describe(r.attribution));
         REQUIRE(r.attribution == stripe::Attribution::Unique);
         CHECK(r.unattributed_peaks == 0);
         CHECK(r.contested_peaks == 0);
         for (int laser = 1; laser <= 2; ++laser) {
             const stripe::StripeProfile& s = r.stripes[static_cast<std::size_t>(laser - 1)];
-            INFO("laser " << laser << ": seabed peak row " << s.seabed_peak_row << " (truth " << seabed_rows[laser - 1]
-                          << "), region " << s.region_top << "-" << s.region_bottom << ", seabed depth "
-                          << s.seabed_peak_depth_mm << " mm (truth " << c.frame.T_world_cam[2][3] << ")");
+            const RowRange truth = seabed_rows(c, laser);
+            INFO("laser " << laser << ": seabed peak row " << s.seabed_peak_row << " (truth " << truth.top << "-"
+                          << truth.bottom << "), region " << s.region_top << "-" << s.region_bottom << ", seabed depth "
+                          << s.seabed_peak_depth_mm << " mm");
             REQUIRE(s.status != stripe::StripeStatus::NotFound);
-            CHECK(std::abs(s.seabed_peak_row - seabed_rows[laser - 1]) <= tolerance);
-            CHECK(s.region_top <= seabed_rows[laser - 1]);
-            CHECK(s.region_bottom >= seabed_rows[laser - 1]);
+            CHECK(s.seabed_peak_row >= truth.top - 1.0);
+            CHECK(s.seabed_peak_row <= truth.bottom + 1.0);
+            CHECK(s.region_top <= truth.top);
+            CHECK(s.region_bottom >= truth.bottom);
         }
         // Every peak given to a laser lies inside that laser's region, and never inside the other's.
         for (std::uint8_t i = 0; i < r.peak_count; ++i) {
@@ -174,12 +183,11 @@ TEST_CASE("reference frames: the row peaks are attributed to the laser whose str
     // Parallel mounting: both pipes above their seabed segments ("first and third", paper Fig. 4).
     {
         const Case c = load("pb_straight_pipe_parallel");
-        const double seabed[2] = {border_seabed_row(c, 1), border_seabed_row(c, 2)};  // 669-671, 348-354
-        CHECK(nearer_above(c, 1, seabed[0]));
-        CHECK(nearer_above(c, 2, seabed[1]));
+        CHECK(nearer_above(c, 1, seabed_rows(c, 1).bottom));  // seabed rows 669-671
+        CHECK(nearer_above(c, 2, seabed_rows(c, 2).bottom));  // 348-354
         for (const bool clean : {true, false}) {
             const stripe::FrameResult& r = c.extractor->extract((clean ? c.frame.image_clean : c.frame.image).view());
-            check_attribution(c, r, seabed, 4.0);
+            check_attribution(c, r);
             for (int laser = 1; laser <= 2; ++laser) {
                 const stripe::StripeProfile& s = r.stripes[static_cast<std::size_t>(laser - 1)];
                 INFO("laser " << laser << (clean ? " clean" : " noisy") << ": pipe peak row " << s.pipe_peak_row
@@ -196,12 +204,11 @@ TEST_CASE("reference frames: the row peaks are attributed to the laser whose str
     for (const char* name : {"a_flat_seabed_450", "d_plate_700"}) {
         const Case c = load(name);
         INFO(name);
-        const double seabed[2] = {middle_row(c, 1), middle_row(c, 2)};
-        CHECK(nearer_above(c, 1, seabed[0]));
-        CHECK_FALSE(nearer_above(c, 2, seabed[1]));
+        CHECK(nearer_above(c, 1, middle_row(c, 1)));
+        CHECK_FALSE(nearer_above(c, 2, middle_row(c, 2)));
         for (const bool clean : {true, false}) {
             const stripe::FrameResult& r = c.extractor->extract((clean ? c.frame.image_clean : c.frame.image).view());
-            check_attribution(c, r, seabed, 3.0);
+            check_attribution(c, r);
             CHECK(r.stripes[0].region_bottom < r.stripes[1].region_top);
             for (const auto& s : r.stripes) {
                 CHECK(std::abs(s.seabed_peak_depth_mm - c.frame.T_world_cam[2][3]) <= 10.0);

@@ -1,0 +1,283 @@
+// The envelope sweeps (host-tools/envelope, slv-envelope): a reduced sweep over both mountings and
+// every sweep that must hold the product's bounds ("[envelope]", ctest envelope_sweep: it fails
+// until the extraction meets them), and the scoring itself on hand-made inputs (always run).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "slv/calibration/calibration_file.hpp"
+#include "slv/envelope/frame_score.hpp"
+#include "slv/envelope/mounting.hpp"
+#include "slv/envelope/report.hpp"
+#include "slv/envelope/runner.hpp"
+#include "slv/envelope/summary.hpp"
+#include "slv/envelope/sweeps.hpp"
+#include "slv/envelope/truth.hpp"
+
+using namespace slv;
+using namespace slv::envelope;
+
+namespace {
+
+// The product's bounds on the envelope (issue: features in at least 99 % of the frames where the
+// truth says both ends of the pipe are in view on both stripes, none where it cannot be seen, no
+// centre on the wrong sheet, clean centres within 0.02 px RMS, boundary points within one column).
+// The noisy centres' target (0.15 px RMS) is reported by slv-envelope, not held here.
+struct EnvelopeBounds {
+    double min_features_found_rate = 0.99;  // on expected frames, clean and noisy images
+    int max_false_features = 0;             // on not-visible frames
+    int max_wrong_sheet_centres = 0;
+    double max_clean_centre_rms_px = 0.02;
+    double min_boundary_within_1_column = 0.95;  // of the boundary points of expected frames with features
+};
+constexpr EnvelopeBounds kBounds{};
+
+// Two frames per sweep and mounting: the ends of every sweep's grid (15 sweeps x 2 x 2 = 60 frames).
+constexpr int kReducedFramesPerSweep = 2;
+
+const std::filesystem::path kConvergingFile =
+    std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "sdk" / "data" / "converging-calibration.json";
+const std::filesystem::path kConvergingReference =
+    std::filesystem::path(SLV_REFERENCE_DIR) / "frames" / "a_flat_seabed_450" / "frame_0000.json";
+
+std::vector<Sweep> reduced_sweeps(int frames_per_sweep, const std::vector<std::string>& names = {}) {
+    SweepOptions options;
+    options.frames_per_sweep = frames_per_sweep;
+    std::vector<Sweep> sweeps;
+    for (const SweepDefinition& d : sweep_definitions()) {
+        if (!names.empty() && std::find(names.begin(), names.end(), d.name) == names.end()) continue;
+        for (const Mounting m : all_mountings()) sweeps.push_back(build_sweep(d, m, options));
+    }
+    return sweeps;
+}
+
+void check_image_bounds(const SweepSummary& all, const ImageSummary& image, const char* name) {
+    INFO(describe(all.mounting) << " mounting, " << name << " images");
+    CHECK(all.found_rate(image) >= kBounds.min_features_found_rate);
+    CHECK(image.false_features <= kBounds.max_false_features);
+    CHECK(image.wrong_sheet <= kBounds.max_wrong_sheet_centres);
+    CHECK(image.boundary_within_1_fraction() >= kBounds.min_boundary_within_1_column);
+}
+
+// --- hand-made inputs for the scoring ---
+
+constexpr int kWidth = 1280;
+// Rows on exact Q23.8 values, so that a profile copying them has no rounding error at all.
+double row_of(int laser, int u) { return (laser == 1 ? 600.0 : 300.0) + static_cast<double>(u % 7) / 4.0; }
+
+// Both lasers across the whole image; the pipe on laser l from first[l] to last[l] (raised 40 rows).
+std::vector<TruthPoint> hand_truth(std::array<int, 2> first, std::array<int, 2> last, bool laser2_pipe = true) {
+    std::vector<TruthPoint> points;
+    for (int laser = 1; laser <= 2; ++laser) {
+        const auto l = static_cast<std::size_t>(laser - 1);
+        for (int u = 0; u < kWidth; ++u) {
+            const bool pipe = (laser == 1 || laser2_pipe) && u >= first[l] && u <= last[l];
+            points.push_back({laser, static_cast<double>(u), row_of(laser, u) - (pipe ? 40.0 : 0.0), pipe});
+        }
+    }
+    return points;
+}
+
+// A profile whose centres are the given laser's truth rows.
+void copy_truth(stripe::StripeProfile& profile, const FrameTruth& truth, std::size_t from_laser) {
+    for (std::size_t u = 0; u < static_cast<std::size_t>(kWidth); ++u) {
+        const auto& rows = truth.rows[from_laser][u];
+        if (rows.empty()) continue;
+        profile.centre_v_q8[u] = static_cast<std::int32_t>(std::lround(rows.front() * 256.0));
+        profile.column_class[u] = stripe::ColumnClass::Seabed;
+    }
+    profile.status = stripe::StripeStatus::PipeFound;
+}
+
+features::ImagePointQ8 q8(double u, double v) {
+    return {static_cast<std::int32_t>(std::lround(u * 256.0)), static_cast<std::int32_t>(std::lround(v * 256.0))};
+}
+
+}  // namespace
+
+TEST_CASE("envelope: a reduced sweep over both mountings holds the product's bounds", "[envelope]") {
+    const std::vector<FrameRecord> records = run_sweeps(reduced_sweeps(kReducedFramesPerSweep), RunOptions{});
+    const std::vector<SweepSummary> summaries = summarise(records);
+    // The table on stdout (Catch would wrap it at 80 columns): ctest shows it with the failure.
+    std::printf("%s\n%s", text_table(summaries).c_str(), failure_statuses(summaries).c_str());
+    for (const Mounting m : all_mountings()) {
+        const SweepSummary all = total(summaries, m);
+        REQUIRE(all.frames == kReducedFramesPerSweep * static_cast<int>(sweep_definitions().size()));
+        check_image_bounds(all, all.clean, "clean");
+        check_image_bounds(all, all.noisy, "noisy");
+        INFO(describe(m) << " mounting");
+        CHECK(all.clean.centres().rms() <= kBounds.max_clean_centre_rms_px);
+    }
+}
+
+TEST_CASE("envelope scoring: truth classes from the pipe's runs", "[sim][envelope-scoring]") {
+    CHECK(frame_truth(hand_truth({100, 110}, {300, 310}), kWidth).summary.truth_class == TruthClass::Expected);
+    // An end within 16 columns of the border: neither expected nor not visible.
+    CHECK(frame_truth(hand_truth({10, 110}, {300, 310}), kWidth).summary.truth_class == TruthClass::Edge);
+    CHECK(frame_truth(hand_truth({100, 110}, {300, kWidth - 10}), kWidth).summary.truth_class == TruthClass::Edge);
+    CHECK(frame_truth(hand_truth({kEdgeMarginColumns, 110}, {300, kWidth - 1 - kEdgeMarginColumns}), kWidth)
+              .summary.truth_class == TruthClass::Expected);
+    // One laser without a pipe point: the pipe cannot be seen.
+    CHECK(frame_truth(hand_truth({100, 110}, {300, 310}, false), kWidth).summary.truth_class == TruthClass::NotVisible);
+
+    // A gap of more than kPipeRunGap columns splits the pipe into runs; the widest one gives the ends.
+    std::vector<TruthPoint> points = hand_truth({100, 110}, {300, 310});
+    for (auto& p : points)
+        if (p.laser == 1 && p.u >= 150 && p.u < 150 + kPipeRunGap + 1) p.on_pipe = false;
+    const FrameTruth split = frame_truth(points, kWidth);
+    CHECK(split.summary.lasers[0].pipe_runs == 2);
+    CHECK(split.summary.lasers[0].first_column == 150 + kPipeRunGap + 1);
+    CHECK(split.summary.lasers[0].last_column == 300);
+    CHECK(split.summary.lasers[1].pipe_runs == 1);
+    CHECK(split.summary.lasers[1].first_row == row_of(2, 110) - 40.0);
+}
+
+TEST_CASE("envelope scoring: centres, wrong sheet, boundary points and eq. 5's lateral effect", "[sim][envelope-scoring]") {
+    const FrameTruth truth = frame_truth(hand_truth({100, 110}, {300, 310}), kWidth);
+    const calibration::SensorCalibration cal = mounting_calibration(Mounting::Parallel);
+    const LateralPosition lateral(cal.geometry, cal.T_vehicle_camera);
+    auto result = std::make_unique<stripe::FrameResult>();
+
+    SECTION("a profile that copies the truth: RMS 0, every column found, nothing on the wrong sheet") {
+        copy_truth(result->stripes[0], truth, 0);
+        copy_truth(result->stripes[1], truth, 1);
+        result->status = stripe::FrameStatus::PipeNotInView;
+        const ImageScore s = score_image(*result, truth, &lateral);
+        for (const auto& laser : s.lasers) {
+            CHECK(laser.visible == kWidth);
+            CHECK(laser.found == kWidth);
+            CHECK(laser.far == 0);
+            CHECK(laser.wrong_sheet == 0);
+            CHECK(laser.rms() == 0.0);
+        }
+        CHECK_FALSE(s.boundary.has_value());  // no features reported
+    }
+    SECTION("a profile that copies the other laser's truth is on the wrong sheet in every column") {
+        copy_truth(result->stripes[0], truth, 1);
+        copy_truth(result->stripes[1], truth, 0);
+        const ImageScore s = score_image(*result, truth, &lateral);
+        CHECK(s.lasers[0].wrong_sheet == kWidth);
+        CHECK(s.lasers[1].wrong_sheet == kWidth);
+        CHECK(s.lasers[0].far == kWidth);
+        CHECK(s.wrong_sheet() == 2 * kWidth);
+    }
+    SECTION("a centre near both lasers' truth is on its own sheet") {
+        copy_truth(result->stripes[0], truth, 0);
+        const FrameTruth crossing = [&] {
+            std::vector<TruthPoint> points = hand_truth({100, 110}, {300, 310});
+            for (auto& p : points)
+                if (p.laser == 2) p.v = row_of(1, static_cast<int>(p.u)) + 1.0 - (p.on_pipe ? 40.0 : 0.0);
+            return frame_truth(points, kWidth);
+        }();
+        CHECK(score_image(*result, crossing, &lateral).lasers[0].wrong_sheet == 0);
+    }
+    SECTION("boundary points 3 columns off are reported as 3, and move eq. 5's lateral position") {
+        copy_truth(result->stripes[0], truth, 0);
+        copy_truth(result->stripes[1], truth, 1);
+        result->status = stripe::FrameStatus::FeaturesFound;
+        const auto& t = truth.summary.lasers;
+        result->boundary = {q8(t[0].first_column, t[0].first_row), q8(t[0].last_column, t[0].last_row),
+                            q8(t[1].first_column, t[1].first_row), q8(t[1].last_column, t[1].last_row)};
+        const ImageScore exact = score_image(*result, truth, &lateral);
+        REQUIRE(exact.boundary.has_value());
+        CHECK(exact.boundary->error_columns == std::array<double, 4>{0.0, 0.0, 0.0, 0.0});
+        REQUIRE(exact.boundary->lateral_effect_mm.has_value());
+        CHECK(*exact.boundary->lateral_effect_mm == 0.0);
+
+        // All four 3 columns to the right (+u, starboard): 3 columns each, the pipe seen to starboard.
+        result->boundary.p1l.u_q8 += 3 * 256;
+        result->boundary.p1r.u_q8 += 3 * 256;
+        result->boundary.p2l.u_q8 += 3 * 256;
+        result->boundary.p2r.u_q8 += 3 * 256;
+        const ImageScore shifted = score_image(*result, truth, &lateral);
+        REQUIRE(shifted.boundary.has_value());
+        CHECK(shifted.boundary->error_columns == std::array<double, 4>{3.0, 3.0, 3.0, 3.0});
+        CHECK(shifted.boundary->inward_columns(0) == 3.0);
+        CHECK(shifted.boundary->inward_columns(1) == -3.0);
+        REQUIRE(shifted.boundary->lateral_effect_mm.has_value());
+        CHECK(*shifted.boundary->lateral_effect_mm > 0.1);
+        CHECK(*shifted.boundary->lateral_effect_mm < 3.0);  // a few tenths of a mm per column at these depths
+
+        SweepSummary summary;
+        FrameRecord record;
+        record.truth = truth.summary;
+        record.clean = shifted;
+        record.noisy = exact;
+        summary.add(record);
+        CHECK(summary.clean.boundary_points == 4);
+        CHECK(summary.clean.boundary_abs_max == 3.0);
+        CHECK(summary.clean.boundary_within_1 == 0);
+        CHECK(summary.noisy.boundary_within_1_fraction() == 1.0);
+        CHECK(summary.found_rate(summary.clean) == 1.0);
+        CHECK(frame_failures(record) == "clean: boundary 3 columns off");
+    }
+    SECTION("no features where the pipe cannot be seen; features there are false") {
+        const FrameTruth hidden = frame_truth(hand_truth({100, 110}, {300, 310}, false), kWidth);
+        result->status = stripe::FrameStatus::FeaturesFound;
+        FrameRecord record;
+        record.truth = hidden.summary;
+        record.clean = score_image(*result, hidden, &lateral);
+        record.noisy = record.clean;
+        CHECK_FALSE(record.clean.boundary.has_value());
+        SweepSummary summary;
+        summary.add(record);
+        CHECK(summary.not_visible == 1);
+        CHECK(summary.clean.false_features == 1);
+        CHECK(breaks_frame_bounds(record));
+    }
+}
+
+TEST_CASE("envelope: the converging mounting's shipped calibration is the reference frame's sensor",
+          "[sim][envelope-scoring]") {
+    const calibration::SensorCalibration shipped = calibration::read_calibration(kConvergingFile);
+    calibration::SensorCalibration reference = calibration::read_calibration(kConvergingReference);
+    reference.name = shipped.name;
+    CHECK(calibration::same_calibration(shipped, reference));
+    CHECK(calibration::same_calibration(mounting_calibration(Mounting::Converging), shipped));  // the built-in copy
+    CHECK(shipped.T_vehicle_camera.isApprox(calibration::default_calibration().T_vehicle_camera, 0.0));
+    // Both mountings have depths at which both stripes are in the image, around the 450 mm working distance.
+    for (const Mounting m : all_mountings()) {
+        const auto depths = stripes_in_image_depths(mounting_calibration(m).geometry);
+        REQUIRE(depths.has_value());
+        CHECK(depths->min_mm < 400.0);
+        CHECK(depths->max_mm > 1000.0);
+    }
+}
+
+// Not run by default: rewrites sdk/data/converging-calibration.json from the reference frame's
+// sensor (`slv_simulator_tests "[.write-converging-calibration]"`).
+TEST_CASE("Write the shipped converging calibration file", "[.write-converging-calibration]") {
+    calibration::SensorCalibration c = calibration::read_calibration(kConvergingReference);
+    c.name = "slv converging (the sensor of reference frame a_flat_seabed_450)";
+    calibration::write_calibration(kConvergingFile, c);
+    CHECK(calibration::same_calibration(calibration::read_calibration(kConvergingFile), c));
+}
+
+TEST_CASE("envelope: the records do not depend on the threading, the cases come from the seed", "[sim][envelope-scoring]") {
+    const std::vector<Sweep> sweeps = reduced_sweeps(1, {"yaw", "no-pipe"});
+    RunOptions one;
+    one.threads = 1;
+    RunOptions two;
+    two.threads = 2;
+    const auto a = run_sweeps(sweeps, one);
+    const auto b = run_sweeps(sweeps, two);
+    REQUIRE(a.size() == 4);
+    REQUIRE(b.size() == a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) CHECK(record_json(a[i]) == record_json(b[i]));
+    // The cases come from the seed: the same seed the same scenes, another seed other draws.
+    SweepOptions seed1;
+    SweepOptions seed2;
+    seed2.seed = 2;
+    const Sweep first = build_sweep(*find_sweep("diameter"), Mounting::Parallel, seed1);
+    CHECK(build_sweep(*find_sweep("diameter"), Mounting::Parallel, seed1).cases.back().scene == first.cases.back().scene);
+    CHECK(build_sweep(*find_sweep("diameter"), Mounting::Parallel, seed2).cases.back().scene != first.cases.back().scene);
+    CHECK(static_cast<int>(first.cases.size()) == find_sweep("diameter")->frames);
+}
