@@ -1,15 +1,18 @@
 // slv-envelope: the sensor's operating envelope as simulator sweeps (docs/accuracy.md): every case
 // rendered, its clean and noisy images run through the sensor's extraction, scored against the
 // simulator's truth; a table per sweep and mounting. Exit 0 when it ran: the numbers are the output.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "slv/envelope/frame_files.hpp"
 #include "slv/envelope/report.hpp"
 #include "slv/envelope/runner.hpp"
 #include "slv/envelope/sweeps.hpp"
@@ -67,6 +70,7 @@ int main(int argc, char** argv) {
     std::string markdown_path;
     std::string frames_dir;
     int list_failures = 10;
+    int frames_limit = 5;
     bool list = false;
     app.add_option("--sweep", sweeps, "a sweep to run (repeatable; default: all of them; --list shows them)");
     app.add_option("--mounting", mounting, "parallel, converging or both")
@@ -79,7 +83,10 @@ int main(int argc, char** argv) {
     app.add_option("--threads", run_options.threads, "render threads (the results do not depend on it)")->check(CLI::Range(1, 64));
     app.add_option("--json", json_path, "write the summaries and every frame's record as JSON");
     app.add_option("--markdown", markdown_path, "write a Markdown table per sweep (for docs/accuracy.md)");
-    app.add_option("--frames-dir", frames_dir, "save every failing frame there: noisy and clean PGM, truth and parameters JSON");
+    app.add_option("--frames-dir", frames_dir, "save failing frames there: noisy and clean PGM, truth and parameters JSON");
+    app.add_option("--frames-limit", frames_limit, "with --frames-dir: the first this many failing frames of each sweep and "
+                                                   "mounting (0: all; about 2.7 MB a frame)")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--list-failures", list_failures, "print up to this many failing frames with their parameters")
         ->check(CLI::NonNegativeNumber);
     app.add_flag("--list", list, "list the sweeps and exit");
@@ -106,16 +113,24 @@ int main(int argc, char** argv) {
 
     const std::string command = command_line(argc, argv);
     try {
-        std::vector<Sweep> cases;
+        std::vector<Sweep> run;
         for (const SweepDefinition* d : chosen)
-            for (const Mounting m : mountings) cases.push_back(build_sweep(*d, m, sweep_options));
+            for (const Mounting m : mountings) run.push_back(build_sweep(*d, m, sweep_options));
         std::size_t total = 0;
-        for (const auto& s : cases) total += s.cases.size();
-        run_options.frames_dir = frames_dir;
+        for (const auto& s : run) total += s.cases.size();
         slv::tools::ProgressBar bar("envelope", total);
         run_options.progress = [&](std::size_t done, std::size_t) { bar.update(done); };
-        const std::vector<FrameRecord> records = run_sweeps(cases, run_options);
+        const std::vector<FrameRecord> records = run_sweeps(run, run_options);
         bar.finish();
+        if (!frames_dir.empty()) {
+            slv::tools::ProgressBar saving("saving failing frames", 1);
+            const std::size_t saved = save_failing_frames(frames_dir, run, records, frames_limit, [&](std::size_t done, std::size_t all) {
+                if (done == 0) saving = slv::tools::ProgressBar("saving failing frames", all);
+                saving.update(done);
+            });
+            saving.finish();
+            std::fprintf(stderr, "%zu failing frames saved in %s\n", saved, frames_dir.c_str());
+        }
         const std::vector<SweepSummary> summaries = summarise(records);
         std::printf("%s\n", text_table(summaries).c_str());
         const std::string statuses = failure_statuses(summaries);

@@ -1,6 +1,6 @@
 // The envelope sweeps (host-tools/envelope, slv-envelope): a reduced sweep over both mountings and
-// every sweep that must hold the product's bounds ("[envelope]", ctest envelope_sweep: it fails
-// until the extraction meets them), and the scoring itself on hand-made inputs (always run).
+// every sweep that must hold the product's bounds ("[envelope]": slv_simulator_tests "[envelope]";
+// it fails until the extraction meets them), and the scoring itself on hand-made inputs ("[sim]").
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -40,21 +40,32 @@ struct EnvelopeBounds {
 };
 constexpr EnvelopeBounds kBounds{};
 
-// Two frames per sweep and mounting: the ends of every sweep's grid (15 sweeps x 2 x 2 = 60 frames).
-constexpr int kReducedFramesPerSweep = 2;
+// The reduced sweep: every sweep of slv-envelope for both mountings, two frames (the ends of its
+// grid) for the main ones, one (its middle) for the rest: 22 frames a mounting, 44 in all, about
+// 4 s in a release build and 35 s under AddressSanitizer (host-asan, -O1) on two idle cores.
+struct ReducedSweep {
+    const char* name;
+    int frames;
+};
+constexpr ReducedSweep kReducedSweeps[] = {
+    {"altitude", 2},  {"yaw", 2},    {"lateral", 2},         {"diameter", 2},      {"free-span", 2},
+    {"rising-leg", 1}, {"roll", 2},  {"pitch", 1},           {"slope", 1},         {"bend-horizontal", 1},
+    {"bend-vertical", 1}, {"burial", 1}, {"turbid", 1},      {"marine-snow", 1},   {"no-pipe", 2},
+};
 
 const std::filesystem::path kConvergingFile =
     std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "sdk" / "data" / "converging-calibration.json";
 const std::filesystem::path kConvergingReference =
     std::filesystem::path(SLV_REFERENCE_DIR) / "frames" / "a_flat_seabed_450" / "frame_0000.json";
 
-std::vector<Sweep> reduced_sweeps(int frames_per_sweep, const std::vector<std::string>& names = {}) {
-    SweepOptions options;
-    options.frames_per_sweep = frames_per_sweep;
+std::vector<Sweep> sweeps_of(const std::vector<ReducedSweep>& chosen) {
     std::vector<Sweep> sweeps;
-    for (const SweepDefinition& d : sweep_definitions()) {
-        if (!names.empty() && std::find(names.begin(), names.end(), d.name) == names.end()) continue;
-        for (const Mounting m : all_mountings()) sweeps.push_back(build_sweep(d, m, options));
+    for (const ReducedSweep& r : chosen) {
+        const SweepDefinition* d = find_sweep(r.name);
+        REQUIRE(d != nullptr);
+        SweepOptions options;
+        options.frames_per_sweep = r.frames;
+        for (const Mounting m : all_mountings()) sweeps.push_back(build_sweep(*d, m, options));
     }
     return sweeps;
 }
@@ -70,6 +81,7 @@ void check_image_bounds(const SweepSummary& all, const ImageSummary& image, cons
 // --- hand-made inputs for the scoring ---
 
 constexpr int kWidth = 1280;
+constexpr int kHeight = 1024;
 // Rows on exact Q23.8 values, so that a profile copying them has no rounding error at all.
 double row_of(int laser, int u) { return (laser == 1 ? 600.0 : 300.0) + static_cast<double>(u % 7) / 4.0; }
 
@@ -104,13 +116,18 @@ features::ImagePointQ8 q8(double u, double v) {
 }  // namespace
 
 TEST_CASE("envelope: a reduced sweep over both mountings holds the product's bounds", "[envelope]") {
-    const std::vector<FrameRecord> records = run_sweeps(reduced_sweeps(kReducedFramesPerSweep), RunOptions{});
+    const std::vector<ReducedSweep> reduced(std::begin(kReducedSweeps), std::end(kReducedSweeps));
+    // Every sweep slv-envelope knows is in the reduced one.
+    REQUIRE(reduced.size() == sweep_definitions().size());
+    int frames_per_mounting = 0;
+    for (const ReducedSweep& r : reduced) frames_per_mounting += r.frames;
+    const std::vector<FrameRecord> records = run_sweeps(sweeps_of(reduced), RunOptions{});
     const std::vector<SweepSummary> summaries = summarise(records);
     // The table on stdout (Catch would wrap it at 80 columns): ctest shows it with the failure.
     std::printf("%s\n%s", text_table(summaries).c_str(), failure_statuses(summaries).c_str());
     for (const Mounting m : all_mountings()) {
         const SweepSummary all = total(summaries, m);
-        REQUIRE(all.frames == kReducedFramesPerSweep * static_cast<int>(sweep_definitions().size()));
+        REQUIRE(all.frames == frames_per_mounting);
         check_image_bounds(all, all.clean, "clean");
         check_image_bounds(all, all.noisy, "noisy");
         INFO(describe(m) << " mounting");
@@ -119,20 +136,25 @@ TEST_CASE("envelope: a reduced sweep over both mountings holds the product's bou
 }
 
 TEST_CASE("envelope scoring: truth classes from the pipe's runs", "[sim][envelope-scoring]") {
-    CHECK(frame_truth(hand_truth({100, 110}, {300, 310}), kWidth).summary.truth_class == TruthClass::Expected);
+    CHECK(frame_truth(hand_truth({100, 110}, {300, 310}), kWidth, kHeight).summary.truth_class == TruthClass::Expected);
     // An end within 16 columns of the border: neither expected nor not visible.
-    CHECK(frame_truth(hand_truth({10, 110}, {300, 310}), kWidth).summary.truth_class == TruthClass::Edge);
-    CHECK(frame_truth(hand_truth({100, 110}, {300, kWidth - 10}), kWidth).summary.truth_class == TruthClass::Edge);
-    CHECK(frame_truth(hand_truth({kEdgeMarginColumns, 110}, {300, kWidth - 1 - kEdgeMarginColumns}), kWidth)
+    CHECK(frame_truth(hand_truth({10, 110}, {300, 310}), kWidth, kHeight).summary.truth_class == TruthClass::Edge);
+    CHECK(frame_truth(hand_truth({100, 110}, {300, kWidth - 10}), kWidth, kHeight).summary.truth_class == TruthClass::Edge);
+    CHECK(frame_truth(hand_truth({kEdgeMarginColumns, 110}, {300, kWidth - 1 - kEdgeMarginColumns}), kWidth, kHeight)
               .summary.truth_class == TruthClass::Expected);
+    // A run ending at the top of the image (the stripe on the pipe leaves it there) is at the edge too.
+    std::vector<TruthPoint> leaving = hand_truth({100, 110}, {300, 310});
+    for (auto& p : leaving)
+        if (p.laser == 2 && p.u == 310.0) p.v = 10.0;
+    CHECK(frame_truth(leaving, kWidth, kHeight).summary.truth_class == TruthClass::Edge);
     // One laser without a pipe point: the pipe cannot be seen.
-    CHECK(frame_truth(hand_truth({100, 110}, {300, 310}, false), kWidth).summary.truth_class == TruthClass::NotVisible);
+    CHECK(frame_truth(hand_truth({100, 110}, {300, 310}, false), kWidth, kHeight).summary.truth_class == TruthClass::NotVisible);
 
     // A gap of more than kPipeRunGap columns splits the pipe into runs; the widest one gives the ends.
     std::vector<TruthPoint> points = hand_truth({100, 110}, {300, 310});
     for (auto& p : points)
         if (p.laser == 1 && p.u >= 150 && p.u < 150 + kPipeRunGap + 1) p.on_pipe = false;
-    const FrameTruth split = frame_truth(points, kWidth);
+    const FrameTruth split = frame_truth(points, kWidth, kHeight);
     CHECK(split.summary.lasers[0].pipe_runs == 2);
     CHECK(split.summary.lasers[0].first_column == 150 + kPipeRunGap + 1);
     CHECK(split.summary.lasers[0].last_column == 300);
@@ -141,7 +163,7 @@ TEST_CASE("envelope scoring: truth classes from the pipe's runs", "[sim][envelop
 }
 
 TEST_CASE("envelope scoring: centres, wrong sheet, boundary points and eq. 5's lateral effect", "[sim][envelope-scoring]") {
-    const FrameTruth truth = frame_truth(hand_truth({100, 110}, {300, 310}), kWidth);
+    const FrameTruth truth = frame_truth(hand_truth({100, 110}, {300, 310}), kWidth, kHeight);
     const calibration::SensorCalibration cal = mounting_calibration(Mounting::Parallel);
     const LateralPosition lateral(cal.geometry, cal.T_vehicle_camera);
     auto result = std::make_unique<stripe::FrameResult>();
@@ -175,7 +197,7 @@ TEST_CASE("envelope scoring: centres, wrong sheet, boundary points and eq. 5's l
             std::vector<TruthPoint> points = hand_truth({100, 110}, {300, 310});
             for (auto& p : points)
                 if (p.laser == 2) p.v = row_of(1, static_cast<int>(p.u)) + 1.0 - (p.on_pipe ? 40.0 : 0.0);
-            return frame_truth(points, kWidth);
+            return frame_truth(points, kWidth, kHeight);
         }();
         CHECK(score_image(*result, crossing, &lateral).lasers[0].wrong_sheet == 0);
     }
@@ -220,7 +242,7 @@ TEST_CASE("envelope scoring: centres, wrong sheet, boundary points and eq. 5's l
         CHECK(frame_failures(record) == "clean: boundary 3 columns off");
     }
     SECTION("no features where the pipe cannot be seen; features there are false") {
-        const FrameTruth hidden = frame_truth(hand_truth({100, 110}, {300, 310}, false), kWidth);
+        const FrameTruth hidden = frame_truth(hand_truth({100, 110}, {300, 310}, false), kWidth, kHeight);
         result->status = stripe::FrameStatus::FeaturesFound;
         FrameRecord record;
         record.truth = hidden.summary;
@@ -243,13 +265,9 @@ TEST_CASE("envelope: the converging mounting's shipped calibration is the refere
     CHECK(calibration::same_calibration(shipped, reference));
     CHECK(calibration::same_calibration(mounting_calibration(Mounting::Converging), shipped));  // the built-in copy
     CHECK(shipped.T_vehicle_camera.isApprox(calibration::default_calibration().T_vehicle_camera, 0.0));
-    // Both mountings have depths at which both stripes are in the image, around the 450 mm working distance.
-    for (const Mounting m : all_mountings()) {
-        const auto depths = stripes_in_image_depths(mounting_calibration(m).geometry);
-        REQUIRE(depths.has_value());
-        CHECK(depths->min_mm < 400.0);
-        CHECK(depths->max_mm > 1000.0);
-    }
+    // The field at 500 mm is about 190 mm wide: the flat port narrows the view by n_water.
+    CHECK(field_half_width_mm(shipped.geometry, 500.0) > 85.0);
+    CHECK(field_half_width_mm(shipped.geometry, 500.0) < 100.0);
 }
 
 // Not run by default: rewrites sdk/data/converging-calibration.json from the reference frame's
@@ -262,7 +280,7 @@ TEST_CASE("Write the shipped converging calibration file", "[.write-converging-c
 }
 
 TEST_CASE("envelope: the records do not depend on the threading, the cases come from the seed", "[sim][envelope-scoring]") {
-    const std::vector<Sweep> sweeps = reduced_sweeps(1, {"yaw", "no-pipe"});
+    const std::vector<Sweep> sweeps = sweeps_of({{"yaw", 1}, {"no-pipe", 1}});
     RunOptions one;
     one.threads = 1;
     RunOptions two;

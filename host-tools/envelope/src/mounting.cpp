@@ -5,7 +5,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "slv/calibration/extraction_settings.hpp"
 #include "slv/optics/refraction.hpp"
 
 namespace slv::envelope {
@@ -29,28 +28,6 @@ std::vector<Mounting> all_mountings() { return {Mounting::Parallel, Mounting::Co
 calibration::SensorCalibration mounting_calibration(Mounting mounting) {
     if (mounting == Mounting::Parallel) return calibration::default_calibration();
     return calibration::parse_calibration(nlohmann::json::parse(converging_calibration_json()));
-}
-
-std::optional<DepthRange> stripes_in_image_depths(const optics::SensorGeometry& sensor, double margin_rows,
-                                                  double search_max_mm) {
-    const double bottom = sensor.camera.height - 1.0 - margin_rows;
-    const auto both_in = [&](double depth) {
-        for (int laser = 0; laser < 2; ++laser) {
-            const auto row = calibration::stripe_row_at_depth(sensor, laser, depth);
-            if (!row || *row < margin_rows || *row > bottom) return false;
-        }
-        return true;
-    };
-    std::optional<DepthRange> range;
-    for (double depth = 20.0; depth <= search_max_mm; depth += 5.0) {
-        if (both_in(depth)) {
-            if (!range) range = DepthRange{depth, depth};
-            range->max_mm = depth;
-        } else if (range) {
-            break;  // the first interval: a stripe has left the image
-        }
-    }
-    return range;
 }
 
 double field_half_width_mm(const optics::SensorGeometry& sensor, double depth_mm) {

@@ -107,14 +107,14 @@ nlohmann::json image_score_json(const ImageScore& s) {
 }  // namespace
 
 std::string text_table(const std::vector<SweepSummary>& summaries) {
-    std::string out = format("%-16s %-10s %-5s %6s %12s %16s %5s %5s %7s %6s %7s %12s %7s %13s\n", "sweep", "mounting",
+    std::string out = format("%-16s %-10s %-5s %6s %12s %16s %5s %7s %7s %7s %7s %12s %7s %13s\n", "sweep", "mounting",
                              "image", "frames", "exp/edge/nv", "found on exp", "false", "wrong", "RMS px", ">2px", "cols",
                              "bnd mean/max", "<=1 col", "eq5 mean/max");
     for (const SweepSummary& s : with_totals(summaries)) {
         for (const ImageRow& row : image_rows(s)) {
             const bool first = row.summary == &s.clean;
             const std::string classes = first ? format("%d/%d/%d", s.expected, s.edge, s.not_visible) : "";
-            out += format("%-16s %-10s %-5s %6s %12s %16s %5d %5d %7s %6d %7s %12s %7s %13s\n", first ? s.sweep.c_str() : "",
+            out += format("%-16s %-10s %-5s %6s %12s %16s %5d %7d %7s %7d %7s %12s %7s %13s\n", first ? s.sweep.c_str() : "",
                           first ? describe(s.mounting) : "", row.image, first ? std::to_string(s.frames).c_str() : "",
                           classes.c_str(), found_cell(s, *row.summary).c_str(), row.summary->false_features,
                           row.summary->wrong_sheet, rms_cell(*row.summary).c_str(), row.summary->centres().far,

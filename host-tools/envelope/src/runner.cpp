@@ -2,15 +2,12 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstdio>
 #include <exception>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <thread>
 
-#include "slv/envelope/frame_files.hpp"
 #include "slv/envelope/truth.hpp"
 #include "slv/extraction/sensor_extractor.hpp"
 #include "slv/sim/scene/scene_builder.hpp"
@@ -45,12 +42,13 @@ ImageScore extract_and_score(const calibration::SensorCalibration& calibration, 
     return score_image(extractor.extract(image.view()), truth, &lateral);
 }
 
-FrameRecord run_case(const Sweep& sweep, std::size_t index, MountingWorker& worker, const RunOptions& options) {
+FrameRecord run_case(const Sweep& sweep, std::size_t index, MountingWorker& worker) {
     const Case& c = sweep.cases[index];
     const sim::scene::Scene scene = sim::scene::scene_from_json(c.scene);
     worker.renderer_for(c.render).render(scene, c.T_world_cam, c.parameters.seed, worker.frame);
     const std::vector<TruthPoint> points = truth_points(worker.frame.ground_truth, scene);
-    const FrameTruth truth = frame_truth(points, worker.calibration.geometry.camera.width);
+    const auto& camera = worker.calibration.geometry.camera;
+    const FrameTruth truth = frame_truth(points, camera.width, camera.height);
     FrameRecord record;
     record.sweep = sweep.name;
     record.mounting = sweep.mounting;
@@ -60,9 +58,6 @@ FrameRecord run_case(const Sweep& sweep, std::size_t index, MountingWorker& work
     record.clean = extract_and_score(worker.calibration, worker.frame.clean, truth, worker.lateral);
     record.noisy = extract_and_score(worker.calibration, worker.frame.image, truth, worker.lateral);
     record.saturated_pixels = worker.frame.saturated_pixels;
-    if (!options.frames_dir.empty() && breaks_frame_bounds(record)) {
-        write_frame_files(options.frames_dir, record, c, worker.frame, scene);
-    }
     return record;
 }
 
@@ -76,11 +71,6 @@ std::vector<FrameRecord> run_sweeps(const std::vector<Sweep>& sweeps, const RunO
     std::vector<Job> jobs;
     for (std::size_t s = 0; s < sweeps.size(); ++s)
         for (std::size_t i = 0; i < sweeps[s].cases.size(); ++i) jobs.push_back({s, i});
-    if (!options.frames_dir.empty()) {
-        std::filesystem::create_directories(options.frames_dir);
-        for (const Mounting m : all_mountings()) write_calibration_file(options.frames_dir, m);
-    }
-
     std::vector<FrameRecord> records(jobs.size());
     std::atomic<std::size_t> next{0};
     std::atomic<std::size_t> done{0};
@@ -94,7 +84,7 @@ std::vector<FrameRecord> run_sweeps(const std::vector<Sweep>& sweeps, const RunO
                 const Sweep& sweep = sweeps[jobs[j].sweep];
                 auto& worker = workers[sweep.mounting];
                 if (!worker) worker = std::make_unique<MountingWorker>(sweep.mounting);
-                records[j] = run_case(sweep, jobs[j].index, *worker, options);
+                records[j] = run_case(sweep, jobs[j].index, *worker);
                 ++done;
             }
         } catch (...) {

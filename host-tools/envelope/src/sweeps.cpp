@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "slv/calibration/extraction_settings.hpp"
 #include "slv/envelope/case_scene.hpp"
 #include "slv/random/deterministic_rng.hpp"
 
@@ -79,12 +80,12 @@ double draw(random::DeterministicRng& rng, const Range& r) { return r.lo == r.hi
 // What the mounting's calibration says about the geometry.
 struct MountingGeometry {
     calibration::SensorCalibration calibration;
-    DepthRange depths;
+    calibration::DepthRange depths;  // both stripes in the image
 };
 
 MountingGeometry mounting_geometry(Mounting mounting) {
     MountingGeometry g{mounting_calibration(mounting), {}};
-    const auto depths = stripes_in_image_depths(g.calibration.geometry);
+    const auto depths = calibration::visible_depth_range(g.calibration.geometry);
     if (!depths) {
         throw std::runtime_error(std::string("envelope: the ") + describe(mounting) +
                                  " calibration has no depth at which both stripes are in the image");
@@ -121,8 +122,8 @@ CaseParameters draw_case(const SweepDefinition& d, const MountingGeometry& g, do
     p.attenuation_per_m = r.attenuation_per_m;
     p.backscatter_per_m = r.backscatter_per_m;
 
-    // The swept parameter from the grid; a camera height above the seabed within the depths where
-    // both stripes are in the image, a pipe top not below the pipe's own diameter.
+    // The swept parameter from the grid: a camera height above the seabed within the depths where
+    // both stripes are in the image; a pipe top from resting (the pipe's diameter) up.
     const auto lerp = [t](double lo, double hi) { return lo + (hi - lo) * t; };
     Range swept = d.swept_range;
     if (d.swept == Parameter::Height && d.height_reference == HeightReference::Seabed) {
@@ -150,10 +151,9 @@ CaseParameters draw_case(const SweepDefinition& d, const MountingGeometry& g, do
     if (d.shape == PipeShape::None) {
         p.top_mm = 0.0;
         p.diameter_mm = 0.0;
-    } else if (burial > 0.0) {
-        p.top_mm = radius - burial * p.diameter_mm;
     } else {
-        p.top_mm = std::max(top, p.diameter_mm);
+        // Raised by top_mm, but never lower than the burial leaves it (resting: the diameter).
+        p.top_mm = std::max(top, radius - burial * p.diameter_mm);
     }
     if (d.height_reference == HeightReference::Seabed) {
         p.altitude_mm = height;

@@ -49,7 +49,7 @@ LaserTruth laser_truth(const std::vector<double>& pipe_row) {
 
 }  // namespace
 
-FrameTruth frame_truth(std::span<const TruthPoint> points, int width, int edge_margin) {
+FrameTruth frame_truth(std::span<const TruthPoint> points, int width, int height, int edge_margin) {
     FrameTruth truth;
     std::array<std::vector<double>, 2> pipe_row;
     for (std::size_t l = 0; l < 2; ++l) {
@@ -70,7 +70,9 @@ FrameTruth frame_truth(std::span<const TruthPoint> points, int width, int edge_m
         LaserTruth& t = truth.summary.lasers[l];
         t = laser_truth(pipe_row[l]);
         both = both && t.sees_pipe();
-        inside = inside && t.sees_pipe() && t.first_column >= edge_margin && t.last_column <= width - 1 - edge_margin;
+        const auto row_inside = [&](double v) { return v >= edge_margin && v <= height - 1 - edge_margin; };
+        inside = inside && t.sees_pipe() && t.first_column >= edge_margin && t.last_column <= width - 1 - edge_margin &&
+                 row_inside(t.first_row) && row_inside(t.last_row);
     }
     truth.summary.truth_class = !both ? TruthClass::NotVisible : inside ? TruthClass::Expected : TruthClass::Edge;
     return truth;

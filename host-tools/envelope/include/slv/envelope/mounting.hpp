@@ -1,6 +1,6 @@
 #pragma once
-// The two laser mountings the envelope is measured for, their calibrations, and what follows from
-// a calibration alone: the depths at which both stripes are in the image and the field's width.
+// The two laser mountings the envelope is measured for, their calibrations, and the width of the
+// field of view (the depths at which both stripes are in the image: calibration::visible_depth_range).
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,18 +24,6 @@ enum class Mounting {
 [[nodiscard]] calibration::SensorCalibration mounting_calibration(Mounting mounting);
 // The text of sdk/data/converging-calibration.json as built into this library.
 [[nodiscard]] const char* converging_calibration_json();
-
-struct DepthRange {
-    double min_mm = 0.0;  // camera-frame depth (along the optical axis)
-    double max_mm = 0.0;
-};
-
-// The depths at which the central rays of both lasers meet a plane square to the optical axis
-// inside the image, at least `margin_rows` from its top and bottom (traced through the port with
-// slv::calibration::stripe_row_at_depth), searched in 5 mm steps up to search_max_mm. Empty if there is none.
-[[nodiscard]] std::optional<DepthRange> stripes_in_image_depths(const optics::SensorGeometry& sensor,
-                                                                double margin_rows = 32.0,
-                                                                double search_max_mm = 3000.0);
 
 // Half the width of the field of view at depth z (the nearer of the left and right image borders
 // on the row through the principal point), in millimetres across the optical axis.

@@ -4,7 +4,6 @@
 // pipe), both scored against the case's truth. Cases run on several threads; each case depends
 // only on itself, so the records are the same whatever the threading.
 #include <cstddef>
-#include <filesystem>
 #include <functional>
 #include <vector>
 
@@ -15,10 +14,6 @@ namespace slv::envelope {
 
 struct RunOptions {
     int threads = 2;
-    // Not empty: every frame that breaks a per-frame bound is written there (noisy and clean PGM,
-    // a JSON with its parameters, scene, pose, statuses and truth points), with each mounting's
-    // calibration file beside them.
-    std::filesystem::path frames_dir;
     // Called on the calling thread about every 100 ms and at the end with the frames done.
     std::function<void(std::size_t done, std::size_t total)> progress;
 };

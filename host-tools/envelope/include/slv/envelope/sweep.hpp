@@ -54,7 +54,7 @@ struct ParameterRanges {
     Range lateral{-0.2, 0.2};
     Range diameter_mm{50.0, 100.0};
     Range top_mm{0.0, 0.0};             // pipe top above the seabed; up to the diameter: resting on it
-    Range burial{0.0, 0.0};             // pipe axis below the seabed, in diameters (> 0 overrides top_mm)
+    Range burial{-0.5, -0.5};           // pipe axis below the seabed, in diameters (-0.5: resting on it)
     Range roll_deg{-3.0, 3.0};          // vehicle roll (FRD, starboard down positive)
     Range pitch_deg{-3.0, 3.0};         // vehicle pitch (nose up positive)
     Range slope_deg{0.0, 3.0};          // seabed normal tilted from vertical, towards a random azimuth
@@ -87,7 +87,7 @@ struct CaseParameters {
     double yaw_deg = 0.0;
     double lateral_mm = 0.0;     // pipe axis to starboard of the camera where it crosses the track
     double diameter_mm = 0.0;
-    double top_mm = 0.0;         // pipe top above the seabed at the crossing (< diameter: buried)
+    double top_mm = 0.0;         // pipe top above the seabed at the crossing (< diameter: partly buried)
     double roll_deg = 0.0;
     double pitch_deg = 0.0;
     double slope_deg = 0.0;

@@ -21,7 +21,9 @@ struct TruthPoint {
 
 enum class TruthClass {
     Expected,    // on both lasers the pipe is a run whose ends are both well inside the image
-    Edge,        // the pipe crosses both stripes, an end within the margin of the border
+    Edge,        // the pipe crosses both stripes, a run's end within the margin of the border
+                 // (a column near the left or right side, or a row near the top or bottom: the
+                 // stripe on the pipe leaves the image there)
     NotVisible,  // at least one laser has no point on the pipe
 };
 
@@ -29,7 +31,8 @@ enum class TruthClass {
 
 // Pipe columns closer than this (a gap of at most this many columns) are one run.
 inline constexpr int kPipeRunGap = 8;
-// A run's ends must be at least this many columns inside the image for the frame to be expected.
+// A run's ends must be at least this many pixels inside the image (columns from the left and right
+// borders, rows from the top and bottom) for the frame to be expected.
 inline constexpr int kEdgeMarginColumns = 16;
 
 struct LaserTruth {
@@ -53,7 +56,7 @@ struct FrameTruth {
     std::array<evaluation::ColumnTruth, 2> rows;  // every truth row per column, all surfaces
 };
 
-[[nodiscard]] FrameTruth frame_truth(std::span<const TruthPoint> points, int width,
+[[nodiscard]] FrameTruth frame_truth(std::span<const TruthPoint> points, int width, int height,
                                      int edge_margin = kEdgeMarginColumns);
 
 // The renderer's truth: a point is on the pipe if its primitive belongs to the object `pipe_object`.
