@@ -89,6 +89,9 @@ int main(int argc, char** argv) {
         ->check(CLI::NonNegativeNumber);
     app.add_option("--list-failures", list_failures, "print up to this many failing frames with their parameters")
         ->check(CLI::NonNegativeNumber);
+    app.add_flag("--dvl-hint", run_options.dvl_hint,
+                 "give the extraction the DVL's altitude as a hint (modelled: the true camera-to-seabed distance with a "
+                 "DVL's 2 % scale and 10 mm offset errors)");
     app.add_flag("--list", list, "list the sweeps and exit");
     CLI11_PARSE(app, argc, argv);
     if (list) {

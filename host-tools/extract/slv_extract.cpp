@@ -281,9 +281,11 @@ int main(int argc, char** argv) {
             if (!extractor || configured_for != job.calibration) {
                 extractor = std::make_unique<extraction::SensorExtractor>(calibration::read_sensor_geometry(job.calibration));
                 configured_for = job.calibration;
-                const auto& range = extractor->setup().depth_range;
-                std::printf("\n%s: both stripes in the image from %.0f to %.0f mm (the extraction's depth range)\n",
-                            job.calibration.c_str(), range.min_mm, range.max_mm);
+                const auto& both = extractor->setup().depth_range;
+                const auto& range = extractor->setup().stripe_range;
+                std::printf("\n%s: both stripes in the image from %.0f to %.0f mm, either from %.0f mm (the extraction's depth range: "
+                            "%.0f-%.0f mm)\n",
+                            job.calibration.c_str(), both.min_mm, both.max_mm, range.min_mm, range.min_mm, range.max_mm);
             }
             extractor->set_altitude_hint(job.seabed_hint_mm > 0.0 ? std::optional<double>(job.seabed_hint_mm) : std::nullopt);
             const io::GrayImage image = io::read_pgm(job.frame);

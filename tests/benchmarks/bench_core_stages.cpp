@@ -50,7 +50,9 @@ void stage_rows(StageState& s) {
     const std::uint8_t count =
         find_row_peaks(s.t.data(), roi.rows, min_depth, s.settings.min_peak_separation, s.peaks.data(), kMaxRowPeaks);
     // No depth hint: as extract() right after configure(); a hint is only read for ambiguous frames.
-    s.regions = attribute_peaks(s.peaks.data(), count, s.settings, s.geometry, DepthHint{}).regions;
+    PeakFootprints footprints;
+    find_peak_footprints(s.view, s.peaks.data(), count, s.settings.min_contrast, footprints);
+    s.regions = attribute_peaks(s.peaks.data(), count, footprints, s.settings, s.geometry, DepthHint{}).regions;
 }
 
 void stage_histogram(StageState& s) {

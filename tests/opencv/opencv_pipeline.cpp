@@ -266,8 +266,14 @@ void run_reference_pipeline(const cv::Mat& frame, const stripe::ExtractionSettin
     find_roi(settings, result);
     second_difference(settings, result);
     find_peaks(settings, result);
+    // The footprints are the core's own code: they read a few pixels per peak, nothing to cross-check.
+    const image::ImageView view{frame.data, static_cast<std::uint16_t>(frame.cols), static_cast<std::uint16_t>(frame.rows),
+                                static_cast<std::uint32_t>(frame.step)};
+    stripe::PeakFootprints footprints;
+    stripe::find_peak_footprints(view, result.peaks.data(), static_cast<std::uint8_t>(result.peaks.size()), settings.min_contrast,
+                                 footprints);
     result.attribution = stripe::attribute_peaks(result.peaks.data(), static_cast<std::uint8_t>(result.peaks.size()),
-                                                 settings, geometry, stripe::DepthHint{});
+                                                 footprints, settings, geometry, stripe::DepthHint{});
     for (std::size_t laser = 0; laser < 2; ++laser) {
         extract_stripe(frame, result.attribution.regions[laser], settings, *geometry.lasers[laser], result.stripes[laser]);
     }

@@ -30,7 +30,7 @@ const LinearSheetGeometry& converging() {
 PeakAttribution attribute(const std::vector<RowPeak>& peaks, const LinearSheetGeometry& g, DepthHint hint = {}) {
     ExtractionSettings s = g.settings();
     s.region_half_width = 40;
-    return attribute_peaks(peaks.data(), static_cast<std::uint8_t>(peaks.size()), s, g.geometry(), hint);
+    return attribute_peaks(peaks.data(), static_cast<std::uint8_t>(peaks.size()), PeakFootprints{}, s, g.geometry(), hint);
 }
 
 }  // namespace
@@ -121,7 +121,7 @@ TEST_CASE("converging mounting, raised pipe: a symmetric sensor's mirror reading
     ExtractionSettings near_side = converging().settings();
     near_side.max_depth_mm = 660;
     near_side.region_half_width = 40;
-    CHECK(attribute_peaks(peaks.data(), 4, near_side, converging().geometry(), DepthHint{}).status == Attribution::Unique);
+    CHECK(attribute_peaks(peaks.data(), 4, PeakFootprints{}, near_side, converging().geometry(), DepthHint{}).status == Attribution::Unique);
 }
 
 TEST_CASE("no pipe in view: one peak per stripe", "[stripe][eq4]") {
@@ -165,4 +165,96 @@ TEST_CASE("no peaks: nothing attributed", "[stripe][eq4]") {
     CHECK(a.status == Attribution::NoPeaks);
     CHECK_FALSE(a.regions[0].found);
     CHECK_FALSE(a.regions[1].found);
+}
+
+namespace {
+
+// A 1280 x 1024 frame with bright stripes (3 rows, gray 200) over column ranges, background 10.
+struct StripeFrame {
+    std::vector<std::uint8_t> pixels = std::vector<std::uint8_t>(1280 * 1024, 10);
+    void stripe(int row, int first, int last) {
+        for (int v = row - 1; v <= row + 1; ++v)
+            for (int u = first; u <= last; ++u) pixels[static_cast<std::size_t>(v) * 1280 + u] = 200;
+    }
+    [[nodiscard]] slv::image::ImageView view() const { return {pixels.data(), 1280, 1024, 1280}; }
+};
+
+PeakFootprints footprints_of(const StripeFrame& f, const std::vector<RowPeak>& peaks) {
+    PeakFootprints out;
+    find_peak_footprints(f.view(), peaks.data(), static_cast<std::uint8_t>(peaks.size()), 16, out);
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("footprints: the columns of each peak's stripe, sampled every 8th column", "[stripe][eq4]") {
+    StripeFrame f;
+    f.stripe(300, 0, 1279);   // a seabed across the image
+    f.stripe(500, 0, 399);    // a seabed broken by a pipe ...
+    f.stripe(450, 400, 799);  // ... whose stripe fills the gap
+    f.stripe(500, 800, 1279);
+    const std::vector<RowPeak> peaks{{300, 1}, {450, 1}, {500, 1}};
+    const PeakFootprints fp = footprints_of(f, peaks);
+    REQUIRE(fp.valid);
+    CHECK(fp.columns[0] == 160);
+    CHECK(fp.columns[1] == 50);
+    CHECK(fp.columns[2] == 110);
+    CHECK(footprints_overlap(fp, 0, 2));        // two full-width stripes: two lasers
+    CHECK_FALSE(footprints_overlap(fp, 1, 2));  // the pipe fills its seabed's gap: one laser
+    CHECK(footprints_overlap(fp, 0, 1));
+    PeakFootprints none;
+    CHECK_FALSE(footprints_overlap(none, 0, 2));  // without footprints, no refusal
+}
+
+TEST_CASE("a peak on the columns of a laser's seabed is not that laser's raised surface", "[stripe][eq4]") {
+    // Parallel mounting with tables from 200 mm, seabed at 600 mm: laser 2 at row 437, laser 1 at
+    // 703, both across the image. Row 437 is also where laser 1 would image a surface at 231 mm,
+    // 369 mm in front of its seabed; but that surface would hide laser 1's seabed in its columns.
+    static const LinearSheetGeometry near(LinearSheetModel{1280, 1024, 2500, 640, 200, 1200, {{870, -100000}, {870, -260000}}});
+    StripeFrame f;
+    f.stripe(437, 0, 1279);
+    f.stripe(703, 0, 1279);
+    const std::vector<RowPeak> peaks{{437, 2000}, {703, 2500}};
+    ExtractionSettings s = near.settings();
+    s.region_half_width = 40;
+    s.pair_min_depth_mm = 1100;  // a lone laser 1 would not be missing its partner: a full rival
+    const PeakAttribution a = attribute_peaks(peaks.data(), 2, footprints_of(f, peaks), s, near.geometry(), DepthHint{});
+    REQUIRE(a.status == Attribution::Unique);
+    CHECK(a.laser_of_peak[0] == 1);
+    CHECK(a.laser_of_peak[1] == 0);
+    // Rows alone cannot tell the readings apart.
+    CHECK(attribute_peaks(peaks.data(), 2, PeakFootprints{}, s, near.geometry(), DepthHint{}).status == Attribution::Ambiguous);
+}
+
+TEST_CASE("a lone stripe nearer than both stripes can be seen goes to the laser still in the image", "[stripe][eq4]") {
+    // Parallel mounting: laser 2 (870 - 260000 / z) leaves the top of the image below 299 mm.
+    // A lone peak at row 520 is laser 1 at 286 mm, or laser 2 at 743 mm; at 743 mm laser 1's
+    // stripe would be in the image as well, and it is not: laser 1.
+    // Tables from 200 mm, where only laser 1 is in the image.
+    static const LinearSheetGeometry near(LinearSheetModel{1280, 1024, 2500, 640, 200, 1200, {{870, -100000}, {870, -260000}}});
+    ExtractionSettings s = near.settings();
+    s.region_half_width = 40;
+    s.pair_min_depth_mm = 299;
+    const std::vector<RowPeak> peaks{{520, 2000}};
+    const PeakAttribution a = attribute_peaks(peaks.data(), 1, PeakFootprints{}, s, near.geometry(), DepthHint{});
+    REQUIRE(a.status == Attribution::Unique);
+    CHECK(a.laser_of_peak[0] == 0);
+    CHECK(a.regions[0].found);
+    CHECK_FALSE(a.regions[1].found);
+    // Where both stripes are expected at every depth, the lone peak fits either laser.
+    s.pair_min_depth_mm = 0;
+    CHECK(attribute_peaks(peaks.data(), 1, PeakFootprints{}, s, near.geometry(), DepthHint{}).status == Attribution::Ambiguous);
+}
+
+TEST_CASE("the hint decides only when the mirror reading lies a tolerance farther from it", "[stripe][eq4]") {
+    // Converging seabed-only frame (rows 438 / 584): 550 mm, or 842 mm mirrored.
+    const std::vector<RowPeak> peaks{{438, 2000}, {584, 2000}};
+    DepthHint hint;
+    hint.seabed_depth_mm[0] = hint.seabed_depth_mm[1] = 600;  // 50 from one, 242 from the other
+    CHECK(attribute(peaks, converging(), hint).status == Attribution::ResolvedByHint);
+    ExtractionSettings s = converging().settings();
+    s.region_half_width = 40;
+    s.hint_tolerance_mm = 200;  // now 842 mm is within a tolerance of the margin: undecided
+    CHECK(attribute_peaks(peaks.data(), 2, PeakFootprints{}, s, converging().geometry(), hint).status ==
+          Attribution::Ambiguous);
 }

@@ -191,6 +191,7 @@ nlohmann::json record_json(const FrameRecord& r) {
             {"truth", {{"class", describe(r.truth.truth_class)}, {"lasers", lasers}}},
             {"failures", frame_failures(r)},
             {"saturated_pixels", r.saturated_pixels},
+            {"dvl_hint_mm", r.dvl_hint_mm},
             {"clean", image_score_json(r.clean)},
             {"noisy", image_score_json(r.noisy)}};
 }

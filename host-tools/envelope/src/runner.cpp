@@ -8,6 +8,7 @@
 #include <mutex>
 #include <thread>
 
+#include "slv/envelope/dvl_hint.hpp"
 #include "slv/envelope/truth.hpp"
 #include "slv/extraction/sensor_extractor.hpp"
 #include "slv/sim/scene/scene_builder.hpp"
@@ -37,12 +38,13 @@ struct MountingWorker {
 // A fresh extractor for every image: no state (a previous frame's seabed, a hint) may pass from
 // one unrelated case to the next, or from a frame's clean image to its noisy one.
 ImageScore extract_and_score(const calibration::SensorCalibration& calibration, const io::GrayImage& image,
-                             const FrameTruth& truth, const LateralPosition& lateral) {
+                             const FrameTruth& truth, const LateralPosition& lateral, double hint_mm) {
     extraction::SensorExtractor extractor(calibration);
+    if (hint_mm > 0.0) extractor.set_altitude_hint(hint_mm);
     return score_image(extractor.extract(image.view()), truth, &lateral);
 }
 
-FrameRecord run_case(const Sweep& sweep, std::size_t index, MountingWorker& worker) {
+FrameRecord run_case(const Sweep& sweep, std::size_t index, MountingWorker& worker, bool dvl_hint) {
     const Case& c = sweep.cases[index];
     const sim::scene::Scene scene = sim::scene::scene_from_json(c.scene);
     worker.renderer_for(c.render).render(scene, c.T_world_cam, c.parameters.seed, worker.frame);
@@ -55,8 +57,14 @@ FrameRecord run_case(const Sweep& sweep, std::size_t index, MountingWorker& work
     record.index = static_cast<int>(index);
     record.parameters = c.parameters;
     record.truth = truth.summary;
-    record.clean = extract_and_score(worker.calibration, worker.frame.clean, truth, worker.lateral);
-    record.noisy = extract_and_score(worker.calibration, worker.frame.image, truth, worker.lateral);
+    double hint_mm = 0.0;
+    if (dvl_hint) {
+        const auto& n = c.scene.at("seabed").at("normal");
+        hint_mm = simulated_dvl_hint_mm(c.T_world_cam, Eigen::Vector3d(n.at(0), n.at(1), n.at(2)), c.parameters.seed);
+    }
+    record.dvl_hint_mm = hint_mm;
+    record.clean = extract_and_score(worker.calibration, worker.frame.clean, truth, worker.lateral, hint_mm);
+    record.noisy = extract_and_score(worker.calibration, worker.frame.image, truth, worker.lateral, hint_mm);
     record.saturated_pixels = worker.frame.saturated_pixels;
     return record;
 }
@@ -84,7 +92,7 @@ std::vector<FrameRecord> run_sweeps(const std::vector<Sweep>& sweeps, const RunO
                 const Sweep& sweep = sweeps[jobs[j].sweep];
                 auto& worker = workers[sweep.mounting];
                 if (!worker) worker = std::make_unique<MountingWorker>(sweep.mounting);
-                records[j] = run_case(sweep, jobs[j].index, *worker);
+                records[j] = run_case(sweep, jobs[j].index, *worker, options.dvl_hint);
                 ++done;
             }
         } catch (...) {

@@ -80,6 +80,15 @@ std::optional<DepthRange> visible_depth_range(const optics::SensorGeometry& sens
     return range;
 }
 
+DepthRange stripe_depth_range(const optics::SensorGeometry& sensor, const DepthRange& visible) {
+    DepthRange range = visible;
+    for (double z = visible.min_mm - 1.0; z >= 20.0; z -= 1.0) {
+        if (!stripe_row_at_depth(sensor, 0, z) && !stripe_row_at_depth(sensor, 1, z)) break;
+        range.min_mm = z;
+    }
+    return range;
+}
+
 namespace {
 
 // Lateral position (camera y) of a laser's central ray at depth z, in water.
@@ -101,8 +110,13 @@ std::unique_ptr<ExtractionSetup> derive_extraction_setup(const optics::SensorGeo
     }
     base.image_width = static_cast<std::uint16_t>(sensor.camera.width);
     base.image_height = static_cast<std::uint16_t>(sensor.camera.height);
-    base.min_depth_mm = static_cast<std::uint16_t>(std::ceil(range->min_mm));
-    base.max_depth_mm = static_cast<std::uint16_t>(std::floor(range->max_mm));
+    // Eq. 2's ROI around the brightest row must reach every row a stripe can be in: at the ends of
+    // the depth range the two stripes (and a raised pipe's) span nearly the whole image.
+    base.roi_half_width = static_cast<std::uint16_t>(sensor.camera.height - 1);
+    const DepthRange stripe_range = stripe_depth_range(sensor, *range);
+    base.min_depth_mm = static_cast<std::uint16_t>(std::ceil(stripe_range.min_mm));
+    base.max_depth_mm = static_cast<std::uint16_t>(std::floor(stripe_range.max_mm));
+    base.pair_min_depth_mm = static_cast<std::uint16_t>(std::ceil(range->min_mm));
     // Both stripes on one seabed: their depths differ by the sheets' distance on the seabed times
     // the tangent of the steepest tilt (slope with roll or pitch), plus a margin for the row peaks'
     // depth being read at one column.
@@ -114,6 +128,7 @@ std::unique_ptr<ExtractionSetup> derive_extraction_setup(const optics::SensorGeo
     base.max_seabed_step_mm = static_cast<std::uint16_t>(std::ceil(widest * std::tan(kMaxSeabedTiltDeg * M_PI / 180.0)) + 20.0);
     auto setup = std::make_unique<ExtractionSetup>();
     setup->depth_range = *range;
+    setup->stripe_range = stripe_range;
     triangulation::CompactTableSettings table_settings;
     table_settings.min_depth_mm = base.min_depth_mm;
     table_settings.max_depth_mm = base.max_depth_mm;

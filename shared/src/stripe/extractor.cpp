@@ -55,19 +55,29 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
     for (std::uint8_t i = 0; i < result_.peak_count; ++i) {
         result_.peak_rows[i] = peaks[i].row;
     }
+    find_peak_footprints(frame, peaks.data(), result_.peak_count, settings_.min_contrast, footprints_);
     const PeakAttribution attribution =
-        attribute_peaks(peaks.data(), result_.peak_count, settings_, geometry_, current_hint());
+        attribute_peaks(peaks.data(), result_.peak_count, footprints_, settings_, geometry_, current_hint());
     result_.attribution = attribution.status;
     result_.peak_laser = attribution.laser_of_peak;
     result_.unattributed_peaks = attribution.unattributed_peaks;
     result_.contested_peaks = attribution.contested_peaks;
+    std::uint32_t columns_behind = 0;
     for (std::uint8_t laser = 0; laser < 2; ++laser) {
         extract_stripe(frame, attribution.regions[laser], *geometry_.lasers[laser], result_.stripes[laser]);
+        columns_behind += pipe_search_.columns_behind_seabed;
+    }
+    // The hint chose between mirror readings; a stripe behind the chosen seabed says the seabed was
+    // not in the rows at all (a wide pipe's top read as the seabed of the mirror reading): refuse.
+    if (result_.attribution == Attribution::ResolvedByHint && columns_behind >= settings_.min_pipe_columns) {
+        result_.attribution = Attribution::Ambiguous;
+        result_.stripes[0] = StripeProfile{};
+        result_.stripes[1] = StripeProfile{};
     }
     if (have_previous_ && frames_since_attributed_ < 0xFFFFFFFFu) {
         ++frames_since_attributed_;
     }
-    if (attribution.status == Attribution::Unique || attribution.status == Attribution::ResolvedByHint) {
+    if (result_.attribution == Attribution::Unique || result_.attribution == Attribution::ResolvedByHint) {
         for (int laser = 0; laser < 2; ++laser) {
             previous_seabed_mm_[laser] = attribution.regions[static_cast<std::size_t>(laser)].seabed_depth_mm;
         }

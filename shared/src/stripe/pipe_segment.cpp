@@ -198,6 +198,7 @@ void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const 
     search.seabed = SeabedLine{};
     search.columns_off_sheet = 0;
     search.pieces_behind_seabed = 0;
+    search.columns_behind_seabed = 0;
     search.piece_count = 0;
     // Each centre on the sheet: its (s', w'), if this laser's sheet images it within the depth range.
     const std::int64_t w_near = (std::int64_t{1} << 36) / settings.min_depth_mm;
@@ -238,6 +239,7 @@ void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const 
             if (f == Fit::Behind && height < -16 * 2 * std::int32_t{settings.seabed_tolerance_mm}) {
                 piece.piece_class = PieceClass::BehindSeabed;
                 ++search.pieces_behind_seabed;
+                search.columns_behind_seabed = static_cast<std::uint16_t>(search.columns_behind_seabed + piece.columns);
             } else if (height >= 16 * std::int32_t{settings.min_pipe_height_mm}) {
                 piece.piece_class = PieceClass::Raised;
             } else if (height > 16 * std::int32_t{settings.seabed_tolerance_mm}) {

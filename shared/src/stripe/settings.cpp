@@ -42,6 +42,9 @@ SettingsCheck validate(const ExtractionSettings& s) {
     if (!in_range(s.max_depth_mm, 32, 8000) || s.max_depth_mm <= s.min_depth_mm) {
         return refuse("max_depth_mm", "must be 32..8000 mm and larger than min_depth_mm");
     }
+    if (s.pair_min_depth_mm >= s.max_depth_mm) {
+        return refuse("pair_min_depth_mm", "must be below max_depth_mm");
+    }
     if (!in_range(s.max_seabed_step_mm, 1, 4000)) {
         return refuse("max_seabed_step_mm", "must be 1..4000 mm");
     }

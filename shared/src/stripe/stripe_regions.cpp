@@ -31,21 +31,41 @@ PeakDepths peak_depths(const RowPeak* peaks, std::uint8_t count, const Extractio
 struct Hypothesis {
     std::int8_t seabed[2] = {kNone, kNone};  // peak index per laser
     std::array<std::int8_t, kMaxRowPeaks> laser_of_peak{};
-    std::int64_t score = 0;  // summed depths of the explained peaks, < 8 * 2^25
+    std::int64_t score = 0;  // summed depths of the explained peaks less those behind, |score| < 8 * 2^25
     std::uint8_t contested = 0;
     bool valid = false;
+    // Both lasers have a seabed, or the one that has it is nearer than both stripes can be seen: an
+    // incomplete hypothesis leaves out a stripe that should be in the image.
+    bool complete = false;
 };
 
 std::int32_t distance(std::int32_t a, std::int32_t b) { return a > b ? a - b : b - a; }
 
+// True if the lasers' peaks occupy separate row intervals (peaks are sorted by row) and no laser
+// has two peaks on the same columns.
+bool lasers_separable(const std::array<std::int8_t, kMaxRowPeaks>& owner, std::uint8_t count, const PeakFootprints& footprints) {
+    int first[2] = {count, count}, last[2] = {-1, -1};
+    for (std::uint8_t p = 0; p < count; ++p) {
+        const std::int8_t laser = owner[p];
+        if (laser == kNone) continue;
+        first[laser] = p < first[laser] ? p : first[laser];
+        last[laser] = p;
+        for (std::uint8_t q = 0; q < p; ++q) {
+            if (owner[q] == laser && footprints_overlap(footprints, p, q)) return false;
+        }
+    }
+    return last[0] < 0 || last[1] < 0 || last[0] < first[1] || last[1] < first[0];
+}
+
 Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uint8_t count, const PeakDepths& d,
-                    const ExtractionSettings& s) {
+                    const PeakFootprints& footprints, const ExtractionSettings& s) {
     Hypothesis h;
     h.seabed[0] = a;
     h.seabed[1] = b;
     if ((a == kNone && b == kNone) || a == b) return h;
     if ((a != kNone && d.mm[0][a] < 0) || (b != kNone && d.mm[1][b] < 0)) return h;
     if (a != kNone && b != kNone && distance(d.mm[0][a], d.mm[1][b]) > s.max_seabed_step_mm) return h;
+    bool claims[kMaxRowPeaks][2] = {};
     for (std::uint8_t p = 0; p < count; ++p) {
         h.laser_of_peak[p] = kNone;
         if (p == a || p == b) {
@@ -53,18 +73,75 @@ Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uin
             h.score += peaks[p].depth;
             continue;
         }
-        bool claims[2] = {false, false};
+        // Laser l claims a peak that is raised above its seabed, or level with it (a sloping seabed
+        // stripe crosses rows and makes several peaks), and whose columns are not its seabed's.
+        bool behind_all = true;  // behind the seabed of every laser that could image it
         for (int laser = 0; laser < 2; ++laser) {
             const std::int8_t seabed = h.seabed[laser];
-            if (seabed == kNone || d.mm[laser][p] < 0) continue;
+            if (d.mm[laser][p] < 0) continue;
+            if (seabed == kNone) {
+                behind_all = false;  // it could be this laser's seabed
+                continue;
+            }
             const std::int32_t height = d.mm[laser][seabed] - d.mm[laser][p];
-            claims[laser] = height >= s.min_pipe_height_mm && height <= s.max_pipe_height_mm;
+            const bool raised = height >= s.min_pipe_height_mm && height <= s.max_pipe_height_mm;
+            const bool level = distance(height, 0) < s.min_pipe_height_mm;
+            claims[p][laser] = (raised || level) && !footprints_overlap(footprints, p, static_cast<std::uint8_t>(seabed));
+            behind_all = behind_all && height < -2 * std::int32_t{s.min_pipe_height_mm};
         }
-        if (claims[0] && claims[1]) {
-            ++h.contested;
-        } else if (claims[0] || claims[1]) {
-            h.laser_of_peak[p] = claims[0] ? 0 : 1;
+        if (claims[p][0] != claims[p][1]) {
+            h.laser_of_peak[p] = claims[p][0] ? 0 : 1;
             h.score += peaks[p].depth;
+        } else if (!claims[p][0] && behind_all) {
+            // A seabed has nothing behind it: a peak no laser explains and that lies behind the
+            // seabeds counts against them (a pipe top taken for the seabed leaves the seabed behind).
+            h.score -= peaks[p].depth;
+        }
+    }
+    // A peak both lasers claim goes to the one whose other peaks leave its columns free.
+    for (std::uint8_t p = 0; p < count; ++p) {
+        if (!claims[p][0] || !claims[p][1]) continue;
+        bool free[2] = {true, true};
+        for (std::uint8_t q = 0; q < count; ++q) {
+            const std::int8_t owner = h.laser_of_peak[q];
+            if (q != p && owner != kNone && footprints_overlap(footprints, p, q)) free[owner] = false;
+        }
+        if (free[0] != free[1]) {
+            h.laser_of_peak[p] = free[0] ? 0 : 1;
+            h.score += peaks[p].depth;
+        }
+    }
+    // Peaks still claimed by both: of the ways to share them out, keep those where the lasers' rows
+    // do not interleave and no laser has two peaks on the same columns; a peak every such way gives
+    // to one laser is that laser's. Up to kMaxJointPeaks are shared out jointly (16 ways).
+    constexpr int kMaxJointPeaks = 4;
+    std::uint8_t open[kMaxJointPeaks];
+    int open_count = 0;
+    for (std::uint8_t p = 0; p < count; ++p) {
+        if (!claims[p][0] || !claims[p][1] || h.laser_of_peak[p] != kNone) continue;
+        if (open_count == kMaxJointPeaks) {
+            ++h.contested;
+            continue;
+        }
+        open[open_count++] = p;
+    }
+    int agreed[kMaxJointPeaks];  // -1: no valid way yet; 0/1: every valid way so far agrees; 2: they differ
+    for (int i = 0; i < open_count; ++i) agreed[i] = -1;
+    for (int mask = 0; mask < (1 << open_count); ++mask) {
+        std::array<std::int8_t, kMaxRowPeaks> owner = h.laser_of_peak;
+        for (int i = 0; i < open_count; ++i) owner[open[i]] = static_cast<std::int8_t>((mask >> i) & 1);
+        if (!lasers_separable(owner, count, footprints)) continue;
+        for (int i = 0; i < open_count; ++i) {
+            const int laser = (mask >> i) & 1;
+            agreed[i] = agreed[i] < 0 ? laser : (agreed[i] == laser ? laser : 2);
+        }
+    }
+    for (int i = 0; i < open_count; ++i) {
+        if (agreed[i] == 0 || agreed[i] == 1) {
+            h.laser_of_peak[open[i]] = static_cast<std::int8_t>(agreed[i]);
+            h.score += peaks[open[i]].depth;
+        } else {
+            ++h.contested;
         }
     }
     // The two lasers' peaks must occupy separate row intervals, or their regions cannot be split.
@@ -77,6 +154,8 @@ Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uin
     }
     if (first[0] >= 0 && first[1] >= 0 && !(last[0] < first[1] || last[1] < first[0])) return h;
     h.valid = true;
+    const std::int8_t alone = a == kNone ? b : a;
+    h.complete = (a != kNone && b != kNone) || d.mm[a == kNone ? 1 : 0][alone] < s.pair_min_depth_mm;
     return h;
 }
 
@@ -162,8 +241,8 @@ const char* describe(Attribution attribution) {
     return "unknown attribution";
 }
 
-PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const ExtractionSettings& settings,
-                                const SheetGeometry& geometry, const DepthHint& hint) {
+PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const PeakFootprints& footprints,
+                                const ExtractionSettings& settings, const SheetGeometry& geometry, const DepthHint& hint) {
     PeakAttribution out;
     out.laser_of_peak.fill(kNone);
     if (count == 0) return out;
@@ -172,15 +251,21 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
     constexpr int kMaxHypotheses = (kMaxRowPeaks + 1) * (kMaxRowPeaks + 1);
     Hypothesis hypotheses[kMaxHypotheses];
     int n = 0;
-    int best = -1;
+    bool any_complete = false;
     for (int a = -1; a < count; ++a) {
         for (int b = -1; b < count; ++b) {
-            const Hypothesis h = evaluate(static_cast<std::int8_t>(a), static_cast<std::int8_t>(b), peaks, count, d, settings);
+            const Hypothesis h = evaluate(static_cast<std::int8_t>(a), static_cast<std::int8_t>(b), peaks, count, d, footprints, settings);
             if (!h.valid || h.score <= 0) continue;
-            hypotheses[n] = h;
-            if (best < 0 || h.score > hypotheses[best].score) best = n;
-            ++n;
+            hypotheses[n++] = h;
+            any_complete = any_complete || h.complete;
         }
+    }
+    // Where some hypothesis has every stripe that should be in the image, the incomplete ones
+    // neither win nor rival it.
+    const auto eligible = [&](int i) { return !any_complete || hypotheses[i].complete; };
+    int best = -1;
+    for (int i = 0; i < n; ++i) {
+        if (eligible(i) && (best < 0 || hypotheses[i].score > hypotheses[best].score)) best = i;
     }
     if (best < 0) {
         out.unattributed_peaks = count;
@@ -188,32 +273,35 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
     }
     // Rivals: attributions that give a peak to the other laser and explain nearly as much.
     const std::int64_t threshold = hypotheses[best].score * settings.ambiguity_ratio_q8;  // < 2^28 * 2^9
+    const auto contender = [&](int i) { return eligible(i) && (i == best || hypotheses[i].score * 256 >= threshold); };
     bool rival = false;
     for (int i = 0; i < n; ++i) {
-        rival = rival || (i != best && hypotheses[i].score * 256 >= threshold && conflict(hypotheses[i], hypotheses[best], count));
+        rival = rival || (i != best && contender(i) && conflict(hypotheses[i], hypotheses[best], count));
     }
     if (!rival) {
         out.status = Attribution::Unique;
         build_regions(hypotheses[best], peaks, count, d, settings, out);
         return out;
     }
-    // The hint keeps the contenders whose seabed lies within its tolerance; it decides only if the
-    // best of those has no conflicting contender left.
+    // The hint decides for the contender nearest to it, if that one lies within its tolerance and
+    // every conflicting contender lies at least a tolerance farther: near the sheets' crossing a
+    // converging sensor's mirror reading is only a few centimetres from the true one, closer than
+    // the DVL can tell them apart.
     int chosen = -1;
+    std::int32_t chosen_dev = 0;
     for (int i = 0; i < n; ++i) {
-        const bool contender = i == best || hypotheses[i].score * 256 >= threshold;
         const std::int32_t dev = hint_deviation(hypotheses[i], d, hint);
-        if (!contender || dev < 0 || dev > settings.hint_tolerance_mm) continue;
-        if (chosen < 0 || hypotheses[i].score > hypotheses[chosen].score) chosen = i;
+        if (!contender(i) || dev < 0 || dev > settings.hint_tolerance_mm) continue;
+        if (chosen < 0 || dev < chosen_dev || (dev == chosen_dev && hypotheses[i].score > hypotheses[chosen].score)) {
+            chosen = i;
+            chosen_dev = dev;
+        }
     }
     bool decided = chosen >= 0;
     for (int i = 0; i < n && decided; ++i) {
-        const bool contender = i == best || hypotheses[i].score * 256 >= threshold;
+        if (i == chosen || !contender(i) || !conflict(hypotheses[i], hypotheses[chosen], count)) continue;
         const std::int32_t dev = hint_deviation(hypotheses[i], d, hint);
-        if (contender && i != chosen && dev >= 0 && dev <= settings.hint_tolerance_mm &&
-            conflict(hypotheses[i], hypotheses[chosen], count)) {
-            decided = false;
-        }
+        decided = dev >= 0 && dev >= chosen_dev + settings.hint_tolerance_mm;
     }
     if (!decided) {
         out.status = Attribution::Ambiguous;

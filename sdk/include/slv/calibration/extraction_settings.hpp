@@ -32,17 +32,24 @@ inline constexpr double kMaxSeabedTiltDeg = 30.0;  // seabed slope plus roll or 
 // Empty if there is no depth at which both stripes are in the image.
 [[nodiscard]] std::optional<DepthRange> visible_depth_range(const optics::SensorGeometry& sensor);
 
+// The depths the extraction considers for a stripe: from the nearest depth at which either laser's
+// central ray is imaged to the far end of `visible`. Nearer than `visible`, one stripe may still be
+// in the image; the tables must cover it there, or a lone stripe could only be explained as the
+// other laser's and would be triangulated with the wrong sheet.
+[[nodiscard]] DepthRange stripe_depth_range(const optics::SensorGeometry& sensor, const DepthRange& visible);
+
 // What the extraction needs from a calibration: its settings and both sheet tables (about 50 KB:
 // keep it on the heap). `geometry()` points into this object.
 struct ExtractionSetup {
     stripe::ExtractionSettings settings;
     std::array<triangulation::CompactSheetTable, 2> tables;
-    DepthRange depth_range;
+    DepthRange depth_range;         // both stripes in the image (visible_depth_range)
+    DepthRange stripe_range;        // the settings' min/max depth and the tables' (stripe_depth_range)
     [[nodiscard]] stripe::SheetGeometry geometry() const { return stripe::SheetGeometry{{&tables[0], &tables[1]}}; }
 };
 
-// `base` with image size, depth range, seabed step and region size derived from the sensor, and
-// the sheet tables over that depth range. Throws std::invalid_argument saying what in the
+// `base` with image size, depth range (stripe_depth_range), seabed step and region size derived
+// from the sensor, and the sheet tables over that depth range. Throws std::invalid_argument saying what in the
 // calibration makes extraction impossible (a stripe never in the image, a sheet not seen).
 [[nodiscard]] std::unique_ptr<ExtractionSetup> derive_extraction_setup(const optics::SensorGeometry& sensor,
                                                                        stripe::ExtractionSettings base = {});

@@ -60,6 +60,7 @@ private:
     std::array<std::uint32_t, image::kMaxHeight> row_sums_{};
     std::array<std::int32_t, image::kMaxHeight> second_difference_{};
     Histogram histogram_{};
+    PeakFootprints footprints_{};
     RunComponents components_{};
     ColumnScratch scratch_{};
     ColumnCentres centres_{};

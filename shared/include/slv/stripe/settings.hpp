@@ -19,11 +19,16 @@ struct ExtractionSettings {
     std::uint16_t min_peak_separation = 8;  // rows, 1..255
     // A row is a peak when its sum exceeds the mean of its 2n neighbours by this much.
     std::uint32_t min_peak_excess = 1500;  // DN (sum over a row), 1..326400
-    // Depth range (camera z, mm) in which both laser sheets are seen: derived from the calibration.
+    // Depth range (camera z, mm) in which a laser's stripe can be seen: derived from the calibration.
     // A centre is attributed to a laser only where that laser's sheet images it at a depth inside
     // this range (its compact sheet table has a cell there). 32..8000 mm, min < max.
     std::uint16_t min_depth_mm = 250;
     std::uint16_t max_depth_mm = 1200;
+    // From this depth on both stripes are in the image (the calibration's visible range): a seabed
+    // under one laser at least this far away means the other laser's stripe should be seen too, so
+    // an attribution that leaves it out cannot rival one that has both. Below max_depth_mm; at or
+    // below min_depth_mm both stripes are expected at every depth.
+    std::uint16_t pair_min_depth_mm = 250;
     // Largest depth difference between the two lasers' seabed stripes (seabed slope, roll and
     // pitch over the distance between the sheets): larger differences are not one seabed. 1..4000 mm.
     std::uint16_t max_seabed_step_mm = 120;

@@ -26,7 +26,7 @@ namespace slv::triangulation {
 
 inline constexpr std::uint32_t kCompactTableMagic = 0x544C5653u;  // "SVLT" little-endian
 inline constexpr std::uint16_t kCompactTableVersion = 1;
-inline constexpr int kMaxCompactNodes = 2048;  // per laser (41 x 49: 32 x 16 px cells over 768 rows)
+inline constexpr int kMaxCompactNodes = 2665;  // per laser (41 x 65: 32 x 16 px cells over all 1024 rows)
 
 struct CompactNode {
     std::int32_t s_q30;

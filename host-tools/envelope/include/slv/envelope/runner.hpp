@@ -14,6 +14,8 @@ namespace slv::envelope {
 
 struct RunOptions {
     int threads = 2;
+    // Give every image's extraction the modelled DVL altitude (dvl_hint.hpp) as its depth hint.
+    bool dvl_hint = false;
     // Called on the calling thread about every 100 ms and at the end with the frames done.
     std::function<void(std::size_t done, std::size_t total)> progress;
 };

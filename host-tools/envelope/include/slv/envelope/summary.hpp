@@ -19,6 +19,7 @@ struct FrameRecord {
     ImageScore clean;
     ImageScore noisy;
     int saturated_pixels = 0;
+    double dvl_hint_mm = 0.0;  // the modelled DVL hint both images were extracted with (0: none)
 };
 
 // A frame that breaks one of the per-frame bounds on either image: no features where expected,

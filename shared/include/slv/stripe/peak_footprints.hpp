@@ -1,0 +1,36 @@
+#pragma once
+// Which columns the stripe behind each row peak occupies. A laser's sheet meets the scene once in
+// every column, so two peaks of one laser (its seabed and a raised surface) share almost no
+// columns, while a peak that spans the same columns as a laser's seabed is the other laser's.
+// The row peaks alone (row sums) cannot tell this; the attribution uses it to refuse such claims.
+#include <array>
+#include <cstdint>
+
+#include "slv/image/image_view.hpp"
+#include "slv/stripe/row_peaks.hpp"
+
+namespace slv::stripe {
+
+inline constexpr std::uint16_t kFootprintStep = 8;  // every 8th column is sampled
+inline constexpr std::uint16_t kFootprintColumns = image::kMaxWidth / kFootprintStep;  // 160
+inline constexpr std::uint16_t kFootprintWords = (kFootprintColumns + 31) / 32;          // 5
+inline constexpr std::uint8_t kFootprintHalfRows = 2;  // rows v-2..v+2 around a peak's row
+
+struct PeakFootprints {
+    bool valid = false;  // false: no footprints (the attribution then does without the test)
+    std::array<std::array<std::uint32_t, kFootprintWords>, kMaxRowPeaks> bits{};  // bit c: column c * 8
+    std::array<std::uint8_t, kMaxRowPeaks> columns{};  // set bits, <= 160
+};
+
+// In each sampled column, the brightest pixel of the rows v-2..v+2 around each peak; the column is
+// in the peak's footprint when that pixel lies above the background (the darkest of those values
+// and of the rows v-8 and v+8, over all peaks) by at least a third of the way to the peak's own
+// brightest one, and by at least min_contrast. At most 8 peaks x 160 columns x 7 rows = 8,960
+// pixel reads.
+void find_peak_footprints(const image::ImageView& image, const RowPeak* peaks, std::uint8_t count,
+                          std::uint8_t min_contrast, PeakFootprints& out);
+
+// True if peaks p and q share more than half of the smaller footprint's columns.
+[[nodiscard]] bool footprints_overlap(const PeakFootprints& f, std::uint8_t p, std::uint8_t q);
+
+}  // namespace slv::stripe
