@@ -1,5 +1,6 @@
 #include "slv/stripe/extractor.hpp"
 
+#include "slv/stripe/pipe_ends.hpp"
 #include "slv/stripe/row_sums.hpp"
 
 namespace slv::stripe {
@@ -119,6 +120,26 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
                                        settings_.min_pipe_height_mm, settings_.min_depth_mm,
                                        settings_.max_depth_mm,     region.seabed_depth_mm};
     find_pipe_segment(centres_, frame.width, sheet, piece_settings, pipe_search_, profile.column_class);
+    const StripeStatus found = pipe_search_.status;
+    if (found == StripeStatus::PipeFound || found == StripeStatus::PipeAtImageEdge || found == StripeStatus::PipeBeyondRegion) {
+        // Eq. 5's boundary points at the silhouette ends: the segment's dim flank columns.
+        EndSettings end_settings;
+        end_settings.seabed_tolerance_mm = settings_.seabed_tolerance_mm;
+        end_settings.min_depth_mm = settings_.min_depth_mm;
+        end_settings.max_depth_mm = settings_.max_depth_mm;
+        PipeEnds ends;
+        extend_pipe_ends(frame, region.rows, sheet, end_settings, pipe_search_, centres_, profile.column_class, ends);
+        profile.pipe_end_added = ends.added;
+        profile.pipe_end_stop = ends.stop;
+        // An end moved up to the image border is not seen (find_pipe_segment's rule).
+        const PipeSegment& segment = pipe_search_.segment;
+        if (segment.first_column <= settings_.max_column_gap || segment.last_column + settings_.max_column_gap >= frame.width - 1) {
+            pipe_search_.status = StripeStatus::PipeAtImageEdge;
+        } else if (found == StripeStatus::PipeFound &&
+                   (ends.stop[0] == PipeEndStop::RegionEdge || ends.stop[1] == PipeEndStop::RegionEdge)) {
+            pipe_search_.status = StripeStatus::PipeBeyondRegion;  // the flank leaves the region: its end is not seen
+        }
+    }
     profile.pipe = pipe_search_.segment;
     profile.columns_off_sheet = pipe_search_.columns_off_sheet;
     profile.pieces_behind_seabed = pipe_search_.pieces_behind_seabed;

@@ -31,4 +31,19 @@ const char* describe(FrameStatus status) {
     return "unknown frame status";
 }
 
+const char* describe(PipeEndStop stop) {
+    switch (stop) {
+        case PipeEndStop::NotRun: return "not walked (no pipe segment)";
+        case PipeEndStop::Faded: return "stripe faded out (silhouette end)";
+        case PipeEndStop::Seabed: return "reached the seabed line";
+        case PipeEndStop::OffCurve: return "next cross-section off the pipe's curve";
+        case PipeEndStop::OffSheet: return "next centre not on the laser's sheet";
+        case PipeEndStop::PipeColumn: return "next column on another raised piece";
+        case PipeEndStop::RegionEdge: return "search reaches the stripe region's border";
+        case PipeEndStop::ImageEdge: return "image border";
+        case PipeEndStop::Limit: return "column limit reached, stripe goes on";
+    }
+    return "unknown pipe end stop";
+}
+
 }  // namespace slv::stripe

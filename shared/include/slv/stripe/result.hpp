@@ -39,8 +39,24 @@ enum class FrameStatus : std::uint8_t {
     FeaturesFound,     // four boundary points and their centroid are valid
 };
 
+// Why the walk from one end of the pipe segment out to the pipe's silhouette end stopped
+// (pipe_ends.hpp). Faded, Seabed and OffCurve are the silhouette ends seen; the others say the end
+// found may lie short of the true one.
+enum class PipeEndStop : std::uint8_t {
+    NotRun = 0,  // no pipe segment: nothing walked
+    Faded,       // no cross-section above the local background: the stripe ends (the silhouette)
+    Seabed,      // the next cross-section lies on the seabed line: the pipe meets the seabed
+    OffCurve,    // the next cross-section is off the pipe's extrapolated curve (the seabed stripe, clutter)
+    OffSheet,    // the next centre is not on this laser's sheet within the depth range
+    PipeColumn,  // the next column is already on another raised piece
+    RegionEdge,  // the search reaches the stripe region's top or bottom row
+    ImageEdge,   // the next column is outside the image
+    Limit,       // EndSettings::max_columns added and the stripe goes on
+};
+
 [[nodiscard]] const char* describe(StripeStatus status);
 [[nodiscard]] const char* describe(FrameStatus status);
+[[nodiscard]] const char* describe(PipeEndStop stop);
 
 struct PipeSegment {
     std::uint16_t first_column = 0;  // left end (eq. 5: p_l)
@@ -66,6 +82,11 @@ struct StripeProfile {
     std::uint8_t pieces_behind_seabed = 0;
     std::int32_t seabed_peak_depth_mm = 0;  // depth of the seabed peak on this sheet (attribution); 0: none
     PipeSegment pipe{};                  // valid if status is PipeFound, PipeAtImageEdge or PipeBeyondRegion
+    // Columns the walk to the silhouette ends moved each end of the pipe segment outwards ([0]
+    // first_column, [1] last_column; pipe holds the moved ends; a skipped gap column keeps what it
+    // had) and why each walk stopped.
+    std::array<std::uint8_t, 2> pipe_end_added{};
+    std::array<PipeEndStop, 2> pipe_end_stop{};
 
     // Per column u. centre_v_q8: row of the gray-gravity centre, Q23.8 (1/256 px; integer v is a
     // pixel centre); valid where column_class != None. peak: brightest gray value of the centre's

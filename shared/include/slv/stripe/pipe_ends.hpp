@@ -1,0 +1,52 @@
+#pragma once
+// Eq. 5's boundary points at the pipe's true silhouette ends. The pipe segment of find_pipe_segment
+// ends where the stripe on the pipe's flank, lit at grazing incidence, drops below the hysteresis'
+// low threshold, a few columns inside the pipe's silhouette (or where its lower flank, less than
+// min_pipe_height_mm above the seabed, was classed with the seabed). From each end of the segment
+// this walks outwards column by column along the pipe's curve: in each column it looks for a
+// stripe cross-section near the row extrapolated from the last two centres, standing above the
+// column's local background, and takes its gray-gravity centre; it stops at the first column
+// without one, off the curve, off the sheet, or on the seabed line.
+#include <array>
+#include <cstdint>
+
+#include "slv/image/image_view.hpp"
+#include "slv/stripe/column_centres.hpp"
+#include "slv/stripe/pipe_segment.hpp"
+#include "slv/stripe/result.hpp"
+#include "slv/stripe/row_peaks.hpp"
+#include "slv/triangulation/compact_sheet_table.hpp"
+
+namespace slv::stripe {
+
+struct EndSettings {
+    std::uint8_t max_columns = 32;        // columns an end moves at most (<= 255 - max_gap)
+    std::uint8_t max_gap = 1;             // columns without a cross-section skipped inside the walk
+    std::uint8_t search_rows = 4;         // rows either side of the extrapolated row searched for the peak
+    std::uint8_t centre_rows = 4;         // rows either side of the peak in the gray-gravity centre
+    // The cross-section's 3-row sum at its peak must exceed 3 x the local background (the mean of
+    // the 4 pixels 2 and 3 rows beyond the centre window, both sides) by this much plus the
+    // background's spread (the two neighbouring pairs' differences), DN.
+    std::uint8_t min_excess = 12;
+    std::uint16_t max_offset_q8 = 768;    // 1/256 px: a centre farther from the extrapolated row is off the curve
+    std::uint8_t seabed_tolerance_mm = 4; // a centre within this of the seabed line is the seabed
+    std::uint16_t min_depth_mm = 250;     // the depth range of a centre on the sheet
+    std::uint16_t max_depth_mm = 1200;
+};
+
+struct PipeEnds {
+    // Columns each end moved outwards ([0] first_column, [1] last_column): the columns taken and the
+    // gaps between them.
+    std::array<std::uint8_t, 2> added{};
+    std::array<PipeEndStop, 2> stop{};
+};
+
+// Moves the ends of search.segment outwards (search.status must say the segment is known).
+// Every column taken gets its centre and peak in `centres` (state Valid), its sheet coordinates in
+// `search`, and class Pipe in `classes`; the segment's ends move to the last column taken. The
+// image must be the one `centres` came from, and `region` its stripe region.
+void extend_pipe_ends(const image::ImageView& image, RowRange region, const triangulation::CompactSheetTable& sheet,
+                      const EndSettings& settings, PipeSearch& search, ColumnCentres& centres,
+                      std::array<ColumnClass, image::kMaxWidth>& classes, PipeEnds& ends);
+
+}  // namespace slv::stripe

@@ -1,0 +1,206 @@
+#include "slv/stripe/pipe_ends.hpp"
+
+namespace slv::stripe {
+namespace {
+
+constexpr int kShiftS = 14;  // s_q30 -> s' Q16, as in PipeSearch
+constexpr int kShiftW = 12;  // w_q36 -> w' Q24 per mm
+
+std::int32_t abs32(std::int32_t a) { return a < 0 ? -a : a; }
+
+// Height in mm Q4 of a point at w' in front of the seabed line's w_line (pipe_segment.cpp's
+// measure): z_line - z = (w - w_line) / (w w_line), z = 2^24 / w'. |dw| < 2^19, shifted by 28:
+// < 2^47; w w_line < 2^38.
+std::int32_t height_q4(std::int64_t w, std::int64_t w_line) {
+    if (w <= 0 || w_line <= 0) return 0;
+    return static_cast<std::int32_t>(((w - w_line) * (std::int64_t{1} << 28)) / (w * w_line));
+}
+
+// The last centres of the walk, the newest last: the row of the next column is extrapolated along
+// the line through the oldest and the newest (a baseline of several columns, so one centre moved
+// by speckle does not turn the curve).
+constexpr int kHistory = 5;
+struct History {
+    std::int32_t u[kHistory] = {};
+    std::int32_t v_q8[kHistory] = {};
+    int count = 0;
+    void push(std::int32_t column, std::int32_t v) {
+        if (count == kHistory) {
+            for (int i = 1; i < kHistory; ++i) {
+                u[i - 1] = u[i];
+                v_q8[i - 1] = v_q8[i];
+            }
+            --count;
+        }
+        u[count] = column;
+        v_q8[count] = v;
+        ++count;
+    }
+    // |dv| < 2^18 (rows < 1024), times the distance to `column` (<= 8 + gap) stays below 2^22; the
+    // centres lie at most 12 columns apart, so du != 0 unless there is one centre (then: level).
+    [[nodiscard]] std::int32_t predict(std::int32_t column) const {
+        const std::int32_t du = u[count - 1] - u[0];
+        if (du == 0) return v_q8[count - 1];
+        return v_q8[count - 1] + ((v_q8[count - 1] - v_q8[0]) * (column - u[count - 1])) / du;
+    }
+};
+
+struct Candidate {
+    std::int32_t v_q8 = 0;
+    std::uint8_t peak = 0;
+};
+
+// The stripe cross-section in column u within search_rows of row `row`: the local maximum of the
+// 3-row sum, standing min_excess above the local background, and its gray-gravity centre with
+// the background subtracted. The caller keeps every row used inside the image.
+bool cross_section(const image::ImageView& image, std::int32_t u, std::int32_t row, const EndSettings& settings,
+                   Candidate& out) {
+    const std::uint8_t* const column = image.pixels + u;
+    const std::uint32_t stride = image.stride;
+    const auto at = [&](std::int32_t v) -> std::int32_t { return column[static_cast<std::uint32_t>(v) * stride]; };
+    const auto sum3 = [&](std::int32_t v) { return at(v - 1) + at(v) + at(v + 1); };  // <= 765
+    const std::int32_t r = settings.search_rows;
+    std::int32_t best = row - r;
+    std::int32_t best_sum = sum3(best);
+    for (std::int32_t v = row - r + 1; v <= row + r; ++v) {
+        const std::int32_t s = sum3(v);
+        if (s > best_sum) {  // strictly: the upper row wins ties
+            best = v;
+            best_sum = s;
+        }
+    }
+    // A maximum at the window's edge must be one of the column too, not the slope of something beyond.
+    if ((best == row - r && sum3(best - 1) > best_sum) || (best == row + r && sum3(best + 1) > best_sum)) {
+        return false;
+    }
+    const std::int32_t c = settings.centre_rows;
+    const std::int32_t a = at(best - c - 3), b = at(best - c - 2), d = at(best + c + 2), e = at(best + c + 3);
+    const std::int32_t background4 = a + b + d + e;  // <= 1020
+    // The background's own spread (neighbouring pixels' differences, <= 510) raises the margin where
+    // the image is noisy: 4 x (3-row sum - 3 x background mean) >= 4 x (min_excess + spread); all
+    // terms < 2^12.
+    const std::int32_t spread = abs32(a - b) + abs32(d - e);
+    if (4 * best_sum - 3 * background4 < 4 * (std::int32_t{settings.min_excess} + spread)) {
+        return false;
+    }
+    const std::int32_t background = (background4 + 2) / 4;
+    const std::int32_t lo = best - c;
+    std::int32_t sum_w = 0;   // <= 17 rows x 255 < 2^13
+    std::int32_t sum_dw = 0;  // offsets from lo <= 16: < 2^17
+    std::int32_t peak = 0;
+    for (std::int32_t v = lo; v <= best + c; ++v) {
+        const std::int32_t gray = at(v);
+        peak = gray > peak ? gray : peak;
+        if (gray > background) {
+            sum_w += gray - background;
+            sum_dw += (v - lo) * (gray - background);
+        }
+    }
+    if (sum_w == 0) return false;
+    // Rounded to 1/256 px from lo: sum_dw * 256 < 2^25.
+    out.v_q8 = (lo << 8) + (sum_dw * 256 + sum_w / 2) / sum_w;
+    out.peak = static_cast<std::uint8_t>(peak);
+    return true;
+}
+
+// Walks from one end of the segment (dir -1: from first_column leftwards, +1: from last_column
+// rightwards) and returns why it stopped; `added` is how many columns the end moved (columns taken
+// and the gaps between them).
+PipeEndStop walk(const image::ImageView& image, RowRange region, const triangulation::CompactSheetTable& sheet,
+                 const EndSettings& settings, PipeSearch& search, ColumnCentres& centres,
+                 std::array<ColumnClass, image::kMaxWidth>& classes, int dir, std::uint8_t& added) {
+    added = 0;
+    const std::int32_t end = dir < 0 ? search.segment.first_column : search.segment.last_column;
+    // The newest centres: the end column and the pipe columns just inside it (within 8 columns).
+    History history;
+    for (std::int32_t k = 8; k >= 1; --k) {
+        const std::int32_t u = end - dir * k;
+        if (u >= 0 && u < image.width && classes[static_cast<std::size_t>(u)] == ColumnClass::Pipe) {
+            history.push(u, centres.v_q8[static_cast<std::size_t>(u)]);
+        }
+    }
+    history.push(end, centres.v_q8[static_cast<std::size_t>(end)]);
+
+    const std::int64_t w_near = (std::int64_t{1} << 36) / settings.min_depth_mm;
+    const std::int64_t w_far = (std::int64_t{1} << 36) / settings.max_depth_mm;
+    // Rows a search touches on either side of the extrapolated row.
+    const std::int32_t reach = std::int32_t{settings.search_rows} + settings.centre_rows + 4;
+    // A column that fails is skipped if the next one (up to max_gap) continues the curve: speckle
+    // can break a dim cross-section in one column. The first failure is the reason to stop.
+    PipeEndStop failure = PipeEndStop::NotRun;
+    int gap = 0;
+    for (std::int32_t step = 1;; ++step) {
+        const std::int32_t u = end + dir * step;
+        if (u < 0 || u >= image.width) return failure != PipeEndStop::NotRun ? failure : PipeEndStop::ImageEdge;
+        const auto cu = static_cast<std::size_t>(u);
+        if (classes[cu] == ColumnClass::Pipe) return failure != PipeEndStop::NotRun ? failure : PipeEndStop::PipeColumn;
+        const std::int32_t predicted = history.predict(u);
+        const std::int32_t row = (predicted + 128) >> 8;
+        if (row - reach < region.top || row + reach > region.bottom) {
+            return failure != PipeEndStop::NotRun ? failure : PipeEndStop::RegionEdge;
+        }
+        // A centre the column already has (on the seabed's pieces: the pipe's lower flank, classed
+        // with the seabed) is taken as it is if it lies on the curve; otherwise the column is searched.
+        Candidate found;
+        PipeEndStop stop = PipeEndStop::NotRun;
+        const bool has_centre = centres.state[cu] == ColumnState::Valid && search.on_sheet[cu] &&
+                                abs32(centres.v_q8[cu] - predicted) <= settings.max_offset_q8;
+        if (has_centre) {
+            found.v_q8 = centres.v_q8[cu];
+            found.peak = centres.peak[cu];
+        } else if (!cross_section(image, u, row, settings, found)) {
+            stop = PipeEndStop::Faded;
+        } else if (abs32(found.v_q8 - predicted) > settings.max_offset_q8) {
+            stop = PipeEndStop::OffCurve;
+        }
+        if (stop != PipeEndStop::NotRun) {
+            if (failure == PipeEndStop::NotRun) failure = stop;
+            if (++gap > settings.max_gap) return failure;
+            continue;
+        }
+        triangulation::SheetCoordinates c{};
+        if (triangulation::lookup_sheet(sheet, u << 8, found.v_q8, c) != triangulation::CompactLookupStatus::Ok ||
+            c.w_q36 > w_near || c.w_q36 < w_far) {
+            return failure != PipeEndStop::NotRun ? failure : PipeEndStop::OffSheet;
+        }
+        const std::int32_t s = c.s_q30 >> kShiftS;
+        const std::int32_t w = c.w_q36 >> kShiftW;
+        if (search.seabed.found &&
+            height_q4(w, search.seabed.at(s)) < 16 * std::int32_t{settings.seabed_tolerance_mm}) {
+            return failure != PipeEndStop::NotRun ? failure : PipeEndStop::Seabed;
+        }
+        if (step > settings.max_columns) return PipeEndStop::Limit;
+        // Taken: the column joins the pipe segment.
+        if (centres.state[cu] == ColumnState::Valid && !search.on_sheet[cu] && search.columns_off_sheet > 0) {
+            --search.columns_off_sheet;  // counted off the sheet before: now on it
+        }
+        centres.state[cu] = ColumnState::Valid;
+        centres.v_q8[cu] = found.v_q8;
+        centres.peak[cu] = found.peak;
+        search.on_sheet[cu] = true;
+        search.s[cu] = s;
+        search.w[cu] = w;
+        classes[cu] = ColumnClass::Pipe;
+        if (dir < 0) {
+            search.segment.first_column = static_cast<std::uint16_t>(u);
+        } else {
+            search.segment.last_column = static_cast<std::uint16_t>(u);
+        }
+        added = static_cast<std::uint8_t>(step);  // <= max_columns + max_gap: the end moved by `step`
+        history.push(u, found.v_q8);
+        failure = PipeEndStop::NotRun;
+        gap = 0;
+    }
+}
+
+}  // namespace
+
+void extend_pipe_ends(const image::ImageView& image, RowRange region, const triangulation::CompactSheetTable& sheet,
+                      const EndSettings& settings, PipeSearch& search, ColumnCentres& centres,
+                      std::array<ColumnClass, image::kMaxWidth>& classes, PipeEnds& ends) {
+    ends = PipeEnds{};
+    ends.stop[0] = walk(image, region, sheet, settings, search, centres, classes, -1, ends.added[0]);
+    ends.stop[1] = walk(image, region, sheet, settings, search, centres, classes, +1, ends.added[1]);
+}
+
+}  // namespace slv::stripe

@@ -1,0 +1,157 @@
+// The walk from the pipe segment's ends out to the pipe's silhouette ends (pipe_ends.hpp), through
+// the whole extraction on painted frames: dim flank columns below the hysteresis' low threshold
+// join the pipe; a shadow, noise or the seabed line stop the walk.
+#include <catch2/catch.hpp>
+
+#include "frame_painter.hpp"
+#include "linear_sheet.hpp"
+#include "slv/stripe/extractor.hpp"
+
+using namespace slv::stripe;
+using slv::test::FramePainter;
+
+namespace {
+
+constexpr std::uint16_t kWidth = 320;
+constexpr std::uint16_t kHeight = 256;
+constexpr std::int32_t kSeabed1 = 180;  // laser 1's stripe row on the seabed (500 mm)
+constexpr std::int32_t kSeabed2 = 60;   // laser 2's
+constexpr std::int32_t kRaise = 20;     // rows the pipe's top lifts the stripe
+constexpr std::int32_t kBright = 180;   // peak of the stripe on the pipe's top and the seabed
+constexpr std::int32_t kDim = 24;       // peak of the grazing flank: far below the low threshold
+
+// The quarter-size pinhole sensor of test_stripe_extractor.cpp: laser 1 lights row 230 - 25000 / z,
+// so row 160 is 143 mm above the seabed at row 180, row 178 is 19 mm above it.
+const slv::test::LinearSheetGeometry& small_geometry() {
+    static const slv::test::LinearSheetGeometry g(
+        slv::test::LinearSheetModel{kWidth, kHeight, 625, 160, 300, 1200, {{230, -25000}, {230, -85000}}});
+    return g;
+}
+
+const FrameResult& extract(const FramePainter& f) {
+    static StripeExtractor extractor;
+    ExtractionSettings s = small_geometry().settings();
+    s.region_half_width = 30;
+    REQUIRE(extractor.configure(s, small_geometry().geometry()).ok);
+    return extractor.extract(f.view());
+}
+
+std::int32_t q8(std::int32_t row) { return row * 256 + 64; }  // 1/4 px below the pixel centre
+
+// A bright seabed stripe with the pipe's top raised on [first, last] and a 4-column shadow on
+// either side of [first - flank, last + flank]; on the `flank` columns just outside the top the
+// stripe is dim and drops 2 rows a column towards the seabed (the grazing flank).
+void paint_pipe(FramePainter& f, std::int32_t seabed_row, int first, int last, int flank) {
+    for (int u = 0; u < kWidth; ++u) {
+        const int outside = u < first ? first - u : (u > last ? u - last : 0);
+        if (outside == 0) {
+            f.tent(static_cast<std::uint16_t>(u), q8(seabed_row - kRaise), 3, kBright);
+        } else if (outside <= flank) {
+            f.tent(static_cast<std::uint16_t>(u), q8(seabed_row - kRaise + 2 * outside), 3, kDim);
+        } else if (outside > flank + 4) {
+            f.tent(static_cast<std::uint16_t>(u), q8(seabed_row), 3, kBright);
+        }
+    }
+}
+
+std::uint16_t count_valid(const StripeProfile& s) {
+    std::uint16_t n = 0;
+    for (std::uint16_t u = 0; u < kWidth; ++u) n = static_cast<std::uint16_t>(n + (s.column_class[u] != ColumnClass::None ? 1 : 0));
+    return n;
+}
+
+}  // namespace
+
+TEST_CASE("the pipe's dim flank columns reach the true silhouette ends", "[stripe][pipe_ends]") {
+    FramePainter f(kWidth, kHeight, 8);
+    paint_pipe(f, kSeabed1, 100, 200, 6);  // the pipe's silhouette: columns 94..206
+    paint_pipe(f, kSeabed2, 100, 200, 0);
+    const FrameResult& r = extract(f);
+    REQUIRE(r.status == FrameStatus::FeaturesFound);
+    const StripeProfile& s = r.stripes[0];
+    CHECK(s.pipe.first_column == 94);  // the segment alone ends at 100 and 200
+    CHECK(s.pipe.last_column == 206);
+    CHECK(s.pipe_end_added[0] == 6);
+    CHECK(s.pipe_end_added[1] == 6);
+    CHECK(s.pipe_end_stop[0] == PipeEndStop::Faded);
+    CHECK(s.pipe_end_stop[1] == PipeEndStop::Faded);
+    for (int k = 1; k <= 6; ++k) {
+        INFO("flank column " << k << " outside the top");
+        const auto left = static_cast<std::size_t>(100 - k);
+        const auto right = static_cast<std::size_t>(200 + k);
+        CHECK(s.column_class[left] == ColumnClass::Pipe);
+        CHECK(s.column_class[right] == ColumnClass::Pipe);
+        // The background-subtracted centre of the painted tent: its centre to the grid's sampling error.
+        CHECK(std::abs(s.centre_v_q8[left] - q8(kSeabed1 - kRaise + 2 * k)) <= 16);
+        CHECK(std::abs(s.centre_v_q8[right] - q8(kSeabed1 - kRaise + 2 * k)) <= 16);
+        CHECK(s.peak[left] == 8 + kDim * (768 - 64) / 768);  // the tent sampled 1/4 px off its centre
+    }
+    CHECK(s.column_class[93] == ColumnClass::None);  // the shadow
+    CHECK(s.valid_columns == count_valid(s));
+    // Eq. 5's points are the new ends.
+    CHECK(r.boundary.p1l.u_q8 == 94 * 256);
+    CHECK(r.boundary.p1r.u_q8 == 206 * 256);
+    CHECK(std::abs(r.boundary.p1l.v_q8 - q8(kSeabed1 - kRaise + 12)) <= 16);
+    // Laser 2's pipe has no flank: nothing added, the ends stay.
+    CHECK(r.stripes[1].pipe.first_column == 100);
+    CHECK(r.stripes[1].pipe.last_column == 200);
+    CHECK(r.stripes[1].pipe_end_added[0] == 0);
+    CHECK(r.stripes[1].pipe_end_stop[1] == PipeEndStop::Faded);
+}
+
+TEST_CASE("the walk stops on the seabed line where the flank meets the seabed", "[stripe][pipe_ends]") {
+    FramePainter f(kWidth, kHeight, 8);
+    // Laser 1: the dim flank drops from the top (row 160) 2 rows a column to row 178 at column 91,
+    // and the bright seabed stripe (row 180) goes on from column 90 leftwards; no shadow there.
+    for (int u = 0; u < kWidth; ++u) {
+        const auto cu = static_cast<std::uint16_t>(u);
+        if (u >= 100 && u <= 200) {
+            f.tent(cu, q8(kSeabed1 - kRaise), 3, kBright);
+        } else if (u >= 91 && u < 100) {
+            f.tent(cu, q8(kSeabed1 - kRaise + 2 * (100 - u)), 3, kDim);
+        } else if (u <= 90 || u > 204) {
+            f.tent(cu, q8(kSeabed1), 3, kBright);
+        }
+    }
+    paint_pipe(f, kSeabed2, 100, 200, 0);
+    const FrameResult& r = extract(f);
+    REQUIRE(r.status == FrameStatus::FeaturesFound);
+    const StripeProfile& s = r.stripes[0];
+    CHECK(s.pipe.first_column == 91);  // row 178: 19 mm above the seabed; row 180 is on it
+    CHECK(s.pipe_end_added[0] == 9);
+    CHECK(s.pipe_end_stop[0] == PipeEndStop::Seabed);
+    CHECK(s.column_class[90] == ColumnClass::Seabed);
+    CHECK(std::abs(s.centre_v_q8[90] - q8(kSeabed1)) <= 16);
+    CHECK(s.pipe.last_column == 200);  // the shadow on the right
+    CHECK(s.pipe_end_added[1] == 0);
+    CHECK(s.valid_columns == count_valid(s));
+}
+
+TEST_CASE("noise beside the pipe's ends adds nothing", "[stripe][pipe_ends]") {
+    FramePainter f(kWidth, kHeight, 8);
+    paint_pipe(f, kSeabed1, 100, 200, 0);
+    paint_pipe(f, kSeabed2, 100, 200, 0);
+    f.noise(4, 4242);
+    const FrameResult& r = extract(f);
+    REQUIRE(r.status == FrameStatus::FeaturesFound);
+    for (const StripeProfile& s : r.stripes) {
+        CHECK(s.pipe.first_column == 100);
+        CHECK(s.pipe.last_column == 200);
+        CHECK(s.pipe_end_added[0] == 0);
+        CHECK(s.pipe_end_added[1] == 0);
+        for (const PipeEndStop stop : s.pipe_end_stop) {
+            // Nothing stands above the noise, or what does lies off the pipe's curve.
+            CHECK((stop == PipeEndStop::Faded || stop == PipeEndStop::OffCurve));
+        }
+    }
+}
+
+TEST_CASE("a profile without a pipe segment is not walked", "[stripe][pipe_ends]") {
+    FramePainter f(kWidth, kHeight, 8);
+    paint_pipe(f, kSeabed1, 100, 200, 0);
+    for (int u = 0; u < kWidth; ++u) f.tent(static_cast<std::uint16_t>(u), q8(kSeabed2), 3, kBright);
+    const FrameResult& r = extract(f);
+    REQUIRE(r.status == FrameStatus::PipeOnOneStripe);
+    CHECK(r.stripes[1].pipe_end_stop[0] == PipeEndStop::NotRun);
+    CHECK(r.stripes[1].pipe_end_added[1] == 0);
+}
