@@ -523,6 +523,9 @@ TEST_CASE("Centres: the core is within 1/64 px of the double-precision centre, i
     // reference marks these too: on_sheet), and drops whole pieces that lie behind the seabed line
     // (counted in pieces_behind_seabed; the reference does not restate the seabed fit): a column
     // valid in the reference and not in the core is allowed only in a stripe with such a piece.
+    // The columns the walk to the silhouette ends added to the pipe segment (pipe_ends.hpp: dim
+    // cross-sections below the low threshold) are a later stage the reference does not restate
+    // either: they are counted apart.
     auto extractor = std::make_unique<StripeExtractor>();
     for (const FrameCase& c : frame_cases()) {
         const FrameResult& core = extract_with_core(c, *extractor);
@@ -536,11 +539,21 @@ TEST_CASE("Centres: the core is within 1/64 px of the double-precision centre, i
             std::ostringstream mismatches;
             int mismatch_count = 0;
             int behind_seabed = 0;  // on the sheet in the reference, dropped by the core's seabed fit
+            int walked = 0;         // added by the core's walk to the pipe's silhouette ends
+            int walked_off_sheet = 0;  // of those, off the sheet in the reference (the core took its own centre)
             int valid = 0;
             double worst = 0.0;
             for (std::size_t u = 0; u < r.columns.size(); ++u) {
                 const bool core_valid = s.column_class[u] != ColumnClass::None;
                 const bool reference_valid = r.columns[u].state == ColumnState::Valid && r.columns[u].on_sheet;
+                const bool by_walk = s.pipe_segment_known() &&
+                                     ((u >= s.pipe.first_column && u < std::size_t{s.pipe.first_column} + s.pipe_end_added[0]) ||
+                                      (u <= s.pipe.last_column && u + s.pipe_end_added[1] > s.pipe.last_column));
+                if (by_walk && core_valid) {
+                    ++walked;
+                    walked_off_sheet += r.columns[u].state == ColumnState::Valid && !r.columns[u].on_sheet ? 1 : 0;
+                    continue;
+                }
                 if (!core_valid && reference_valid && s.pieces_behind_seabed > 0) {
                     ++behind_seabed;
                     continue;
@@ -568,10 +581,10 @@ TEST_CASE("Centres: the core is within 1/64 px of the double-precision centre, i
             INFO("valid columns " << valid << ", largest centre difference " << worst << " px; off the sheet: core "
                                   << s.columns_off_sheet << ", OpenCV " << r.columns_off_sheet << "; "
                                   << int{s.pieces_behind_seabed} << " pieces (" << behind_seabed
-                                  << " columns) behind the seabed");
+                                  << " columns) behind the seabed; " << walked << " columns added by the walk to the ends");
             CHECK(mismatch_count == 0);
-            CHECK(s.valid_columns == valid);
-            CHECK(s.columns_off_sheet == r.columns_off_sheet);
+            CHECK(s.valid_columns == valid + walked);
+            CHECK(s.columns_off_sheet + walked_off_sheet == r.columns_off_sheet);
             CHECK(valid > 0);
         }
     }

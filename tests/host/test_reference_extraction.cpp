@@ -242,9 +242,15 @@ TEST_CASE("straight pipe: both pipe segments and the four feature points are fou
             }
             INFO("point " << i << (clean ? " clean" : " noisy") << ": u " << u << " (pipe end " << end_u << "), v "
                           << points[i].v_q8 / 256.0 << " (truth " << v_true << ")");
-            // The faint last columns of a grazing pipe flank may be lost: the ends lie within 4 columns.
-            CHECK(std::abs(u - end_u) <= 4.0);
-            CHECK(std::abs(points[i].v_q8 / 256.0 - v_true) <= (clean ? 0.2 : 1.0));
+            // The walk to the silhouette ends (pipe_ends.hpp) takes the faint last columns of the
+            // grazing flank: the ends lie within a column of the truth.
+            CHECK(std::abs(u - end_u) <= 1.0);
+            // At the silhouette column the flank drops 2-3 rows a column and the column's pixels see
+            // only the part of it inside the silhouette: the centre lies a fraction of a column
+            // inside along the curve, 0.28 (laser 1) / 0.58-0.63 px (laser 2) off the truth at the
+            // column's middle on the clean frame, up to 1.23 px on the noisy one (was 0.2 / 1.0
+            // while the ends lay 2-3 columns inside, on brighter columns).
+            CHECK(std::abs(points[i].v_q8 / 256.0 - v_true) <= (clean ? 0.75 : 1.5));
         }
     }
 }
