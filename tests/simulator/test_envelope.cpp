@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -132,6 +133,39 @@ TEST_CASE("envelope: a reduced sweep over both mountings holds the product's bou
         check_image_bounds(all, all.noisy, "noisy");
         INFO(describe(m) << " mounting");
         CHECK(all.clean.centres().rms() <= kBounds.max_clean_centre_rms_px);
+    }
+}
+
+// The bounds the extraction already holds, in CI (ctest runs everything but "[envelope]"): on the
+// reduced sweep, no features where the pipe cannot be seen (both mountings, the converging one with
+// the modelled DVL hint as well) and no centre on the wrong sheet with parallel lasers. Converging
+// sheets still put centres on the wrong sheet near their crossing (docs/accuracy.md): that bound
+// stays in "[envelope]".
+TEST_CASE("envelope: the reduced sweep never finds features where the pipe cannot be seen, parallel lasers never use the wrong sheet",
+          "[sim][envelope-safety]") {
+    const std::vector<ReducedSweep> reduced(std::begin(kReducedSweeps), std::end(kReducedSweeps));
+    std::map<Mounting, int> found_without_hint;
+    for (const bool dvl_hint : {false, true}) {
+        RunOptions options;
+        options.dvl_hint = dvl_hint;
+        const std::vector<SweepSummary> summaries = summarise(run_sweeps(sweeps_of(reduced), options));
+        for (const Mounting m : all_mountings()) {
+            const SweepSummary all = total(summaries, m);
+            INFO(describe(m) << " mounting, " << (dvl_hint ? "with" : "without") << " the DVL hint");
+            CHECK(all.clean.false_features == 0);
+            CHECK(all.noisy.false_features == 0);
+            if (m == Mounting::Parallel) {
+                CHECK(all.clean.wrong_sheet == 0);
+                CHECK(all.noisy.wrong_sheet == 0);
+            }
+            // The hint decides only frames the rows leave ambiguous: it may add features, never lose them.
+            const int found = all.clean.expected_found + all.noisy.expected_found;
+            if (!dvl_hint) {
+                found_without_hint[m] = found;
+            } else {
+                CHECK(found >= found_without_hint[m]);
+            }
+        }
     }
 }
 

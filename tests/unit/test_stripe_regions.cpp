@@ -246,7 +246,7 @@ TEST_CASE("a lone stripe nearer than both stripes can be seen goes to the laser 
     CHECK(attribute_peaks(peaks.data(), 1, PeakFootprints{}, s, near.geometry(), DepthHint{}).status == Attribution::Ambiguous);
 }
 
-TEST_CASE("the hint decides only when the mirror reading lies a tolerance farther from it", "[stripe][eq4]") {
+TEST_CASE("the hint decides only when the mirror reading lies two tolerances farther from it", "[stripe][eq4]") {
     // Converging seabed-only frame (rows 438 / 584): 550 mm, or 842 mm mirrored.
     const std::vector<RowPeak> peaks{{438, 2000}, {584, 2000}};
     DepthHint hint;
@@ -254,7 +254,7 @@ TEST_CASE("the hint decides only when the mirror reading lies a tolerance farthe
     CHECK(attribute(peaks, converging(), hint).status == Attribution::ResolvedByHint);
     ExtractionSettings s = converging().settings();
     s.region_half_width = 40;
-    s.hint_tolerance_mm = 200;  // now 842 mm is within a tolerance of the margin: undecided
+    s.hint_tolerance_mm = 100;  // 242 mm is less than 50 + 2 x 100 mm: undecided
     CHECK(attribute_peaks(peaks.data(), 2, PeakFootprints{}, s, converging().geometry(), hint).status ==
           Attribution::Ambiguous);
 }

@@ -284,7 +284,7 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
         return out;
     }
     // The hint decides for the contender nearest to it, if that one lies within its tolerance and
-    // every conflicting contender lies at least a tolerance farther: near the sheets' crossing a
+    // every conflicting contender lies at least two tolerances farther: near the sheets' crossing a
     // converging sensor's mirror reading is only a few centimetres from the true one, closer than
     // the DVL can tell them apart.
     int chosen = -1;
@@ -301,7 +301,7 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
     for (int i = 0; i < n && decided; ++i) {
         if (i == chosen || !contender(i) || !conflict(hypotheses[i], hypotheses[chosen], count)) continue;
         const std::int32_t dev = hint_deviation(hypotheses[i], d, hint);
-        decided = dev >= 0 && dev >= chosen_dev + settings.hint_tolerance_mm;
+        decided = dev >= 0 && dev >= chosen_dev + 2 * std::int32_t{settings.hint_tolerance_mm};
     }
     if (!decided) {
         out.status = Attribution::Ambiguous;

@@ -38,7 +38,8 @@ struct ExtractionSettings {
     // what the best one explains makes the frame ambiguous (Q0.8, 1..256; 256: only exact ties).
     std::uint16_t ambiguity_ratio_q8 = 224;
     // How far the seabed may be from a depth hint (the DVL's, or the previous frame's seabed) for
-    // the hint to decide an ambiguous attribution, mm 1..1000; and for how many frames the
+    // the hint to decide an ambiguous attribution (every conflicting reading must lie two of these
+    // farther), mm 1..1000; and for how many frames the
     // previous frame's seabed stays a hint (0: never).
     std::uint16_t hint_tolerance_mm = 60;
     std::uint8_t hint_max_age_frames = 10;
