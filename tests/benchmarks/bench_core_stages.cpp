@@ -8,6 +8,7 @@
 
 #include "pgm_mat.hpp"
 #include "slv/stripe/extractor.hpp"
+#include "slv/stripe/pipe_ends.hpp"
 #include "slv/stripe/row_sums.hpp"
 
 namespace slv::bench {
@@ -86,7 +87,7 @@ void stage_column_centres(StageState& s) {
 }
 
 // The centres put on the laser's sheet (table lookups), the seabed line and pipe segment search,
-// and the copy of the centres into the frame result.
+// the walk to the pipe's ends, and the copy of the centres into the frame result.
 void stage_pipe_segment(StageState& s) {
     for (std::size_t k = 0; k < 2; ++k) {
         const PieceSettings pieces{s.settings.piece_jump,          s.settings.max_column_gap,
@@ -95,6 +96,16 @@ void stage_pipe_segment(StageState& s) {
                                    s.settings.max_depth_mm,        s.regions[k].seabed_depth_mm};
         StripeProfile& profile = s.result.stripes[k];
         find_pipe_segment(s.centres[k], s.view.width, *s.geometry.lasers[k], pieces, s.search, profile.column_class);
+        const StripeStatus found = s.search.status;
+        if (found == StripeStatus::PipeFound || found == StripeStatus::PipeAtImageEdge || found == StripeStatus::PipeBeyondRegion) {
+            EndSettings ends_settings;
+            ends_settings.seabed_tolerance_mm = s.settings.seabed_tolerance_mm;
+            ends_settings.min_depth_mm = s.settings.min_depth_mm;
+            ends_settings.max_depth_mm = s.settings.max_depth_mm;
+            PipeEnds ends;
+            extend_pipe_ends(s.view, s.regions[k].rows, *s.geometry.lasers[k], ends_settings, s.search, s.centres[k],
+                             profile.column_class, ends);
+        }
         for (std::uint16_t u = 0; u < s.view.width; ++u) {
             const bool valid = profile.column_class[u] != ColumnClass::None;
             profile.centre_v_q8[u] = valid ? s.centres[k].v_q8[u] : 0;
