@@ -541,6 +541,7 @@ TEST_CASE("Centres: the core is within 1/64 px of the double-precision centre, i
             int behind_seabed = 0;  // on the sheet in the reference, dropped by the core's seabed fit
             int walked = 0;         // added by the core's walk to the pipe's silhouette ends
             int walked_off_sheet = 0;  // of those, off the sheet in the reference (the core took its own centre)
+            int silhouette = 0;        // the walk's last columns: boundary points without a profile centre
             int valid = 0;
             double worst = 0.0;
             for (std::size_t u = 0; u < r.columns.size(); ++u) {
@@ -551,6 +552,12 @@ TEST_CASE("Centres: the core is within 1/64 px of the double-precision centre, i
                                       (u <= s.pipe.last_column && u + s.pipe_end_added[1] > s.pipe.last_column));
                 if (by_walk && core_valid) {
                     ++walked;
+                    walked_off_sheet += r.columns[u].state == ColumnState::Valid && !r.columns[u].on_sheet ? 1 : 0;
+                    continue;
+                }
+                // The walk's silhouette column is a boundary point, not a profile centre.
+                if (by_walk && (u == s.pipe.first_column || u == s.pipe.last_column)) {
+                    ++silhouette;
                     walked_off_sheet += r.columns[u].state == ColumnState::Valid && !r.columns[u].on_sheet ? 1 : 0;
                     continue;
                 }
@@ -581,7 +588,8 @@ TEST_CASE("Centres: the core is within 1/64 px of the double-precision centre, i
             INFO("valid columns " << valid << ", largest centre difference " << worst << " px; off the sheet: core "
                                   << s.columns_off_sheet << ", OpenCV " << r.columns_off_sheet << "; "
                                   << int{s.pieces_behind_seabed} << " pieces (" << behind_seabed
-                                  << " columns) behind the seabed; " << walked << " columns added by the walk to the ends");
+                                  << " columns) behind the seabed; " << walked << " columns added by the walk to the ends, "
+                                  << silhouette << " silhouette columns");
             CHECK(mismatch_count == 0);
             CHECK(s.valid_columns == valid + walked);
             CHECK(s.columns_off_sheet + walked_off_sheet == r.columns_off_sheet);

@@ -75,7 +75,10 @@ TEST_CASE("the pipe's dim flank columns reach the true silhouette ends", "[strip
     CHECK(s.pipe_end_added[1] == 6);
     CHECK(s.pipe_end_stop[0] == PipeEndStop::Faded);
     CHECK(s.pipe_end_stop[1] == PipeEndStop::Faded);
-    for (int k = 1; k <= 6; ++k) {
+    // The silhouette columns themselves (94, 206) are the boundary points, not profile centres.
+    CHECK(s.column_class[94] == ColumnClass::None);
+    CHECK(s.column_class[206] == ColumnClass::None);
+    for (int k = 1; k <= 5; ++k) {
         INFO("flank column " << k << " outside the top");
         const auto left = static_cast<std::size_t>(100 - k);
         const auto right = static_cast<std::size_t>(200 + k);
@@ -92,6 +95,7 @@ TEST_CASE("the pipe's dim flank columns reach the true silhouette ends", "[strip
     CHECK(r.boundary.p1l.u_q8 == 94 * 256);
     CHECK(r.boundary.p1r.u_q8 == 206 * 256);
     CHECK(std::abs(r.boundary.p1l.v_q8 - q8(kSeabed1 - kRaise + 12)) <= 16);
+    CHECK(std::abs(r.boundary.p1r.v_q8 - q8(kSeabed1 - kRaise + 12)) <= 16);
     // Laser 2's pipe has no flank: nothing added, the ends stay.
     CHECK(r.stripes[1].pipe.first_column == 100);
     CHECK(r.stripes[1].pipe.last_column == 200);

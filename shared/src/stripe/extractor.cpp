@@ -141,6 +141,12 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
         extend_pipe_ends(frame, region.rows, sheet, end_settings, pipe_search_, centres_, profile.column_class, ends);
         profile.pipe_end_added = ends.added;
         profile.pipe_end_stop = ends.stop;
+        // The boundary points keep the silhouette columns' rows; the profile drops those centres.
+        PipeSegment& walked = pipe_search_.segment;
+        walked.first_v_q8 = centres_.v_q8[walked.first_column];
+        walked.last_v_q8 = centres_.v_q8[walked.last_column];
+        if (ends.added[0] > 0) profile.column_class[walked.first_column] = ColumnClass::None;
+        if (ends.added[1] > 0) profile.column_class[walked.last_column] = ColumnClass::None;
         // An end moved up to the image border is not seen (find_pipe_segment's rule).
         const PipeSegment& segment = pipe_search_.segment;
         if (segment.first_column <= settings_.max_column_gap || segment.last_column + settings_.max_column_gap >= frame.width - 1) {
@@ -193,13 +199,11 @@ void StripeExtractor::summarise() {
     if (result_.status != FrameStatus::FeaturesFound) {
         return;
     }
-    const auto point = [](const StripeProfile& s, std::uint16_t u) {
-        return features::ImagePointQ8{std::int32_t{u} << 8, s.centre_v_q8[u]};
-    };
-    result_.boundary.p1l = point(s1, s1.pipe.first_column);
-    result_.boundary.p1r = point(s1, s1.pipe.last_column);
-    result_.boundary.p2l = point(s2, s2.pipe.first_column);
-    result_.boundary.p2r = point(s2, s2.pipe.last_column);
+    const auto point = [](std::uint16_t u, std::int32_t v_q8) { return features::ImagePointQ8{std::int32_t{u} << 8, v_q8}; };
+    result_.boundary.p1l = point(s1.pipe.first_column, s1.pipe.first_v_q8);
+    result_.boundary.p1r = point(s1.pipe.last_column, s1.pipe.last_v_q8);
+    result_.boundary.p2l = point(s2.pipe.first_column, s2.pipe.first_v_q8);
+    result_.boundary.p2r = point(s2.pipe.last_column, s2.pipe.last_v_q8);
     result_.centroid = features::image_centroid(result_.boundary);
 }
 

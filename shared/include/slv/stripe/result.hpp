@@ -61,6 +61,11 @@ enum class PipeEndStop : std::uint8_t {
 struct PipeSegment {
     std::uint16_t first_column = 0;  // left end (eq. 5: p_l)
     std::uint16_t last_column = 0;   // right end (eq. 5: p_r)
+    // Rows of eq. 5's boundary points at those columns, Q23.8. Where the walk reached the
+    // silhouette, that column's cross-section mixes the pipe with what lies beyond it (0.3-1 px
+    // off): it is the boundary point, and the profile gives it no centre.
+    std::int32_t first_v_q8 = 0;
+    std::int32_t last_v_q8 = 0;
 };
 
 // The centre profile of one laser's whole stripe: every column, on the pipe and on the seabed.
