@@ -93,7 +93,8 @@ void stage_pipe_segment(StageState& s) {
         const PieceSettings pieces{s.settings.piece_jump,          s.settings.max_column_gap,
                                    s.settings.min_pipe_columns,    s.settings.seabed_tolerance_mm,
                                    s.settings.min_pipe_height_mm,  s.settings.min_depth_mm,
-                                   s.settings.max_depth_mm,        s.regions[k].seabed_depth_mm};
+                                   s.settings.max_depth_mm,        s.regions[k].seabed_depth_mm,
+                                   s.settings.max_seabed_step_mm};
         StripeProfile& profile = s.result.stripes[k];
         find_pipe_segment(s.centres[k], s.view.width, *s.geometry.lasers[k], pieces, s.search, profile.column_class);
         const StripeStatus found = s.search.status;

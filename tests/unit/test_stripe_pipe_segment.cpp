@@ -80,6 +80,28 @@ TEST_CASE("pipe pieces broken by a gap form one segment; a seabed piece between 
     REQUIRE(c->search.segment.last_column == 600);
 }
 
+TEST_CASE("a pipe filling most of the image is the pipe, not the seabed", "[stripe][pipe]") {
+    // Seabed at 500 mm (row 670) only in the outer 100 columns on each side; the pipe's top 130 mm
+    // nearer (row 600) over 1,061 columns. Scored by columns alone, the top's line wins (1,061 on
+    // it, 200 behind it); but it lies more than max_seabed_step_mm in front of the seabed peak.
+    auto c = std::make_unique<Case>();
+    c->line(0, 99, 670 * 256);
+    c->line(110, 1170, 600 * 256);
+    c->line(1180, 1279, 670 * 256);
+    PieceSettings s = settings_for(670);
+    s.max_seabed_step_mm = 120;
+    find_pipe_segment(c->centres, 1280, sheet(), s, c->search, c->classes);
+    REQUIRE(c->search.status == StripeStatus::PipeFound);
+    CHECK(c->search.segment.first_column == 110);
+    CHECK(c->search.segment.last_column == 1170);
+    CHECK(c->search.pieces_behind_seabed == 0);
+    // Without the seabed peak's depth nothing tells the top from the seabed: the seabed is dropped.
+    s.seabed_depth_mm = -1;
+    find_pipe_segment(c->centres, 1280, sheet(), s, c->search, c->classes);
+    CHECK(c->search.status != StripeStatus::PipeFound);
+    CHECK(c->search.pieces_behind_seabed == 2);
+}
+
 TEST_CASE("a piece behind the seabed is dropped and counted, never the pipe", "[stripe][pipe]") {
     auto c = std::make_unique<Case>();
     c->line(0, 399, 670 * 256);

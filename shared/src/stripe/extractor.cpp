@@ -128,7 +128,8 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
     const PieceSettings piece_settings{settings_.piece_jump,       settings_.max_column_gap,
                                        settings_.min_pipe_columns, settings_.seabed_tolerance_mm,
                                        settings_.min_pipe_height_mm, settings_.min_depth_mm,
-                                       settings_.max_depth_mm,     region.seabed_depth_mm};
+                                       settings_.max_depth_mm,     region.seabed_depth_mm,
+                                       settings_.max_seabed_step_mm};
     find_pipe_segment(centres_, frame.width, sheet, piece_settings, pipe_search_, profile.column_class);
     const StripeStatus found = pipe_search_.status;
     if (found == StripeStatus::PipeFound || found == StripeStatus::PipeAtImageEdge || found == StripeStatus::PipeBeyondRegion) {

@@ -148,8 +148,14 @@ SeabedLine find_seabed(PipeSearch& search, const SeabedLine* own, const PieceSet
     const std::int32_t tol = settings.seabed_tolerance_mm;
     SeabedLine best;
     std::int32_t best_score = 0;
+    // w' (Q24 per mm) of the nearest depth a seabed line may have at its own centre: < 2^24 / 32.
+    const std::int64_t w_nearest =
+        settings.seabed_depth_mm > settings.max_seabed_step_mm
+            ? (std::int64_t{1} << 24) / (settings.seabed_depth_mm - settings.max_seabed_step_mm)
+            : 0;
     const auto consider = [&](const SeabedLine& line) {
         if (!line.found) return;
+        if (w_nearest > 0 && line.w0 > w_nearest) return;
         const std::int32_t score = score_line(search, own, line, tol);
         if (!best.found || score > best_score) {
             best = line;

@@ -45,6 +45,9 @@ struct PieceSettings {
     std::uint16_t min_depth_mm = 250;
     std::uint16_t max_depth_mm = 1200;
     std::int32_t seabed_depth_mm = -1;  // the seabed peak's depth: a starting line (-1: none)
+    // A seabed line candidate more than this in front of the seabed peak's depth is the raised
+    // surface the attribution told from the seabed (a wide pipe's top), not the seabed.
+    std::uint16_t max_seabed_step_mm = 120;
 };
 
 inline constexpr std::uint8_t kMaxPieces = 64;
