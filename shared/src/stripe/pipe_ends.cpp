@@ -3,18 +3,7 @@
 namespace slv::stripe {
 namespace {
 
-constexpr int kShiftS = 14;  // s_q30 -> s' Q16, as in PipeSearch
-constexpr int kShiftW = 12;  // w_q36 -> w' Q24 per mm
-
 std::int32_t abs32(std::int32_t a) { return a < 0 ? -a : a; }
-
-// Height in mm Q4 of a point at w' in front of the seabed line's w_line (pipe_segment.cpp's
-// measure): z_line - z = (w - w_line) / (w w_line), z = 2^24 / w'. |dw| < 2^19, shifted by 28:
-// < 2^47; w w_line < 2^38.
-std::int32_t height_q4(std::int64_t w, std::int64_t w_line) {
-    if (w <= 0 || w_line <= 0) return 0;
-    return static_cast<std::int32_t>(((w - w_line) * (std::int64_t{1} << 28)) / (w * w_line));
-}
 
 // The last centres of the walk, the newest last: the row of the next column is extrapolated along
 // the line through the oldest and the newest (a baseline of several columns, so one centre moved
@@ -163,8 +152,8 @@ PipeEndStop walk(const image::ImageView& image, RowRange region, const triangula
             c.w_q36 > w_near || c.w_q36 < w_far) {
             return failure != PipeEndStop::NotRun ? failure : PipeEndStop::OffSheet;
         }
-        const std::int32_t s = c.s_q30 >> kShiftS;
-        const std::int32_t w = c.w_q36 >> kShiftW;
+        const std::int32_t s = c.s_q30 >> kSheetShiftS;
+        const std::int32_t w = c.w_q36 >> kSheetShiftW;
         if (search.seabed.found &&
             height_q4(w, search.seabed.at(s)) < 16 * std::int32_t{settings.seabed_tolerance_mm}) {
             return failure != PipeEndStop::NotRun ? failure : PipeEndStop::Seabed;

@@ -3,22 +3,12 @@
 namespace slv::stripe {
 namespace {
 
-constexpr int kShiftS = 14;  // s_q30 -> s' Q16
-constexpr int kShiftW = 12;  // w_q36 -> w' Q24 per mm
-
 std::int32_t abs32(std::int32_t a) { return a < 0 ? -a : a; }
 std::int64_t abs64(std::int64_t a) { return a < 0 ? -a : a; }
 
 // The band in w' that a depth difference of `mm` makes at w' (dw = dz w^2): w' < 2^19, so
 // w'^2 mm < 2^38 * 2^8 = 2^46.
 std::int64_t w_band(std::int64_t w, std::int32_t mm) { return w <= 0 ? 0 : (w * w * mm) >> 24; }
-
-// Height in mm Q4 of a point at w' in front of the line's w_line: z_line - z = (w - w_line) / (w w_line),
-// with z = 2^24 / w'. |dw| < 2^19, shifted by 28: < 2^47; w w_line < 2^38.
-std::int32_t height_q4(std::int64_t w, std::int64_t w_line) {
-    if (w <= 0 || w_line <= 0) return 0;
-    return static_cast<std::int32_t>(((w - w_line) * (std::int64_t{1} << 28)) / (w * w_line));
-}
 
 // Least-squares slope (Q16) of w' over s' from the sums; 0 if s' does not vary. The numerator and
 // denominator are below 2^57 (see StripePiece); both are shifted until the numerator, shifted by
@@ -221,8 +211,8 @@ void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const 
             continue;
         }
         search.on_sheet[u] = true;
-        search.s[u] = c.s_q30 >> kShiftS;
-        search.w[u] = c.w_q36 >> kShiftW;
+        search.s[u] = c.s_q30 >> kSheetShiftS;
+        search.w[u] = c.w_q36 >> kSheetShiftW;
         ++valid;
     }
     if (valid == 0) return;

@@ -52,6 +52,17 @@ struct PieceSettings {
 
 inline constexpr std::uint8_t kMaxPieces = 64;
 
+// Sheet coordinates as the pipe search keeps them: s' = s_q30 >> 14 (Q16), w' = w_q36 >> 12 (Q24 per mm).
+inline constexpr int kSheetShiftS = 14;
+inline constexpr int kSheetShiftW = 12;
+
+// Height in mm Q4 of a point at w' in front of a seabed line's w_line: z_line - z =
+// (w - w_line) / (w w_line), with z = 2^24 / w'. |dw| < 2^19, shifted by 28: < 2^47; w w_line < 2^38.
+[[nodiscard]] inline std::int32_t height_q4(std::int64_t w, std::int64_t w_line) {
+    if (w <= 0 || w_line <= 0) return 0;
+    return static_cast<std::int32_t>(((w - w_line) * (std::int64_t{1} << 28)) / (w * w_line));
+}
+
 // The seabed line in (s', w'): w' = w0 + slope (s' - s0), slope Q16.
 struct SeabedLine {
     bool found = false;
