@@ -3,6 +3,19 @@
 namespace slv::stripe {
 namespace {
 constexpr int kBackgroundOffset = 8;  // rows from a peak's row to its background samples
+
+bool share_columns(const PeakFootprints& f, std::uint8_t p, std::uint8_t q) {
+    int shared = 0;
+    for (std::uint16_t w = 0; w < kFootprintWords; ++w) {
+        std::uint32_t x = f.bits[p][w] & f.bits[q][w];
+        while (x != 0) {  // Kernighan's count: one pass per set bit
+            x &= x - 1;
+            ++shared;
+        }
+    }
+    const int smaller = f.columns[p] < f.columns[q] ? f.columns[p] : f.columns[q];
+    return 2 * shared > smaller;
+}
 }  // namespace
 
 void find_peak_footprints(const image::ImageView& image, const RowPeak* peaks, std::uint8_t count,
@@ -51,21 +64,12 @@ void find_peak_footprints(const image::ImageView& image, const RowPeak* peaks, s
             ++out.columns[p];
         }
     }
-    out.valid = true;
-}
-
-bool footprints_overlap(const PeakFootprints& f, std::uint8_t p, std::uint8_t q) {
-    if (!f.valid) return false;
-    int shared = 0;
-    for (std::uint16_t w = 0; w < kFootprintWords; ++w) {
-        std::uint32_t x = f.bits[p][w] & f.bits[q][w];
-        while (x != 0) {  // Kernighan's count: one pass per set bit
-            x &= x - 1;
-            ++shared;
+    for (std::uint8_t p = 0; p < count; ++p) {
+        for (std::uint8_t q = 0; q < count; ++q) {
+            if (share_columns(out, p, q)) out.overlaps[p] = static_cast<std::uint8_t>(out.overlaps[p] | (1U << q));
         }
     }
-    const int smaller = f.columns[p] < f.columns[q] ? f.columns[p] : f.columns[q];
-    return 2 * shared > smaller;
+    out.valid = true;
 }
 
 }  // namespace slv::stripe

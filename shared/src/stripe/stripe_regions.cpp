@@ -41,20 +41,27 @@ struct Hypothesis {
 
 std::int32_t distance(std::int32_t a, std::int32_t b) { return a > b ? a - b : b - a; }
 
-// True if the lasers' peaks occupy separate row intervals (peaks are sorted by row) and no laser
-// has two peaks on the same columns.
-bool lasers_separable(const std::array<std::int8_t, kMaxRowPeaks>& owner, std::uint8_t count, const PeakFootprints& footprints) {
+// True if the two lasers' peaks occupy separate row intervals (peaks are sorted by row): else
+// their regions could not be split.
+bool rows_separate(const std::array<std::int8_t, kMaxRowPeaks>& owner, std::uint8_t count) {
     int first[2] = {count, count}, last[2] = {-1, -1};
     for (std::uint8_t p = 0; p < count; ++p) {
         const std::int8_t laser = owner[p];
         if (laser == kNone) continue;
         first[laser] = p < first[laser] ? p : first[laser];
         last[laser] = p;
-        for (std::uint8_t q = 0; q < p; ++q) {
-            if (owner[q] == laser && footprints_overlap(footprints, p, q)) return false;
-        }
     }
     return last[0] < 0 || last[1] < 0 || last[0] < first[1] || last[1] < first[0];
+}
+
+// rows_separate, and no laser has two peaks on the same columns.
+bool lasers_separable(const std::array<std::int8_t, kMaxRowPeaks>& owner, std::uint8_t count, const PeakFootprints& footprints) {
+    for (std::uint8_t p = 0; p < count; ++p) {
+        for (std::uint8_t q = 0; q < p; ++q) {
+            if (owner[p] != kNone && owner[q] == owner[p] && footprints_overlap(footprints, p, q)) return false;
+        }
+    }
+    return rows_separate(owner, count);
 }
 
 Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uint8_t count, const PeakDepths& d,
@@ -144,15 +151,7 @@ Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uin
             ++h.contested;
         }
     }
-    // The two lasers' peaks must occupy separate row intervals, or their regions cannot be split.
-    int first[2] = {-1, -1}, last[2] = {-1, -1};
-    for (std::uint8_t p = 0; p < count; ++p) {
-        const std::int8_t laser = h.laser_of_peak[p];
-        if (laser == kNone) continue;
-        if (first[laser] < 0) first[laser] = p;
-        last[laser] = p;
-    }
-    if (first[0] >= 0 && first[1] >= 0 && !(last[0] < first[1] || last[1] < first[0])) return h;
+    if (!rows_separate(h.laser_of_peak, count)) return h;
     h.valid = true;
     const std::int8_t alone = a == kNone ? b : a;
     h.complete = (a != kNone && b != kNone) || d.mm[a == kNone ? 1 : 0][alone] < s.pair_min_depth_mm;

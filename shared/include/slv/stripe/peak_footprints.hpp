@@ -20,6 +20,9 @@ struct PeakFootprints {
     bool valid = false;  // false: no footprints (the attribution then does without the test)
     std::array<std::array<std::uint32_t, kFootprintWords>, kMaxRowPeaks> bits{};  // bit c: column c * 8
     std::array<std::uint8_t, kMaxRowPeaks> columns{};  // set bits, <= 160
+    // Bit q of overlaps[p]: peaks p and q share more than half of the smaller footprint's columns
+    // (worked out once per frame; the attribution asks for every pair in up to 81 hypotheses).
+    std::array<std::uint8_t, kMaxRowPeaks> overlaps{};
 };
 
 // In each sampled column, the brightest pixel of the rows v-2..v+2 around each peak; the column is
@@ -30,7 +33,9 @@ struct PeakFootprints {
 void find_peak_footprints(const image::ImageView& image, const RowPeak* peaks, std::uint8_t count,
                           std::uint8_t min_contrast, PeakFootprints& out);
 
-// True if peaks p and q share more than half of the smaller footprint's columns.
-[[nodiscard]] bool footprints_overlap(const PeakFootprints& f, std::uint8_t p, std::uint8_t q);
+// True if peaks p and q share more than half of the smaller footprint's columns (false without footprints).
+[[nodiscard]] inline bool footprints_overlap(const PeakFootprints& f, std::uint8_t p, std::uint8_t q) {
+    return f.valid && ((f.overlaps[p] >> q) & 1U) != 0;
+}
 
 }  // namespace slv::stripe
