@@ -92,6 +92,9 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
 void StripeExtractor::extract_stripe(const image::ImageView& frame, const StripeRegion& region,
                                      const triangulation::CompactSheetTable& sheet, StripeProfile& profile) {
     profile.status = StripeStatus::NotFound;
+    // The pipe search is shared by both lasers: a stripe that stops before it must not report the
+    // other laser's columns behind the seabed.
+    pipe_search_.columns_behind_seabed = 0;
     if (!region.found) {
         return;
     }
