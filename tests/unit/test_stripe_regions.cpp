@@ -218,6 +218,7 @@ TEST_CASE("a peak on the columns of a laser's seabed is not that laser's raised 
     ExtractionSettings s = near.settings();
     s.region_half_width = 40;
     s.pair_min_depth_mm = 1100;  // a lone laser 1 would not be missing its partner: a full rival
+    s.max_pipe_height_mm = 400;  // a surface 369 mm above the seabed may be a pipe here
     const PeakAttribution a = attribute_peaks(peaks.data(), 2, footprints_of(f, peaks), s, near.geometry(), DepthHint{});
     REQUIRE(a.status == Attribution::Unique);
     CHECK(a.laser_of_peak[0] == 1);
@@ -257,4 +258,103 @@ TEST_CASE("the hint decides only when the mirror reading lies two tolerances far
     s.hint_tolerance_mm = 100;  // 242 mm is less than 50 + 2 x 100 mm: undecided
     CHECK(attribute_peaks(peaks.data(), 2, PeakFootprints{}, s, converging().geometry(), hint).status ==
           Attribution::Ambiguous);
+}
+
+namespace {
+
+// Converging-mounting frames with footprints: each stripe 3 rows high over its columns.
+struct ScenePeak {
+    int row;
+    int first, last;  // columns; a second range for a seabed broken by a pipe
+    int first2 = -1, last2 = -1;
+    std::int32_t depth = 2000;
+};
+
+PeakAttribution attribute_scene(const std::vector<ScenePeak>& scene, DepthHint hint = {}) {
+    StripeFrame f;
+    std::vector<RowPeak> peaks;
+    for (const ScenePeak& p : scene) {
+        f.stripe(p.row, p.first, p.last);
+        if (p.first2 >= 0) f.stripe(p.row, p.first2, p.last2);
+        peaks.push_back({static_cast<std::uint16_t>(p.row), p.depth});
+    }
+    ExtractionSettings s = converging().settings();
+    s.region_half_width = 40;
+    return attribute_peaks(peaks.data(), static_cast<std::uint8_t>(peaks.size()), footprints_of(f, peaks), s,
+                           converging().geometry(), hint);
+}
+
+DepthHint hint_at(std::int32_t mm) {
+    DepthHint h;
+    h.seabed_depth_mm[0] = h.seabed_depth_mm[1] = mm;
+    return h;
+}
+
+}  // namespace
+
+TEST_CASE("footprints: a surface seen on both sides of another peak's columns encloses it", "[stripe][eq4]") {
+    StripeFrame f;
+    f.stripe(500, 0, 499);  // a seabed broken by a pipe
+    f.stripe(500, 800, 1279);
+    f.stripe(450, 500, 799);  // the pipe
+    f.stripe(300, 0, 1279);   // the other laser's unbroken seabed
+    const std::vector<RowPeak> peaks{{300, 1}, {450, 1}, {500, 1}};
+    const PeakFootprints fp = footprints_of(f, peaks);
+    CHECK(footprint_encloses(fp, 2, 1));  // the broken seabed reaches beyond both ends of the pipe
+    CHECK(footprint_encloses(fp, 0, 1));
+    CHECK_FALSE(footprint_encloses(fp, 1, 2));
+    CHECK_FALSE(footprint_encloses(fp, 0, 2));  // same ends: not beyond them
+    CHECK_FALSE(footprint_encloses(PeakFootprints{}, 2, 1));
+}
+
+TEST_CASE("converging mounting: a raised surface never encloses its own seabed (the mirror reading swaps them)",
+          "[stripe][eq4]") {
+    // Seabed at 550 mm (rows 438 / 584) broken by a pipe in columns 500-799, its top at 475 mm
+    // (372 / 651). The mirror reading makes 372 / 651 a seabed at 1108 mm under a wide surface at
+    // 840 mm (438 / 584) seen on both sides of it: refused by the footprints. Another reading swaps
+    // only the seabed peaks (seabed at 840 mm, the pipe 366 mm above it): higher than a pipe top
+    // can be (max_pipe_height_mm 320). The true reading is the only one.
+    const auto a = attribute_scene({{372, 500, 799}, {438, 0, 499, 800, 1279}, {584, 0, 499, 800, 1279}, {651, 500, 799}});
+    REQUIRE(a.status == Attribution::Unique);
+    CHECK(a.regions[0].seabed_peak_row == 438);
+    CHECK(a.regions[0].pipe_peak_row == 372);
+    CHECK(a.regions[1].seabed_peak_row == 584);
+    CHECK(a.regions[1].pipe_peak_row == 651);
+}
+
+TEST_CASE("converging mounting: stripes that cross in the image are never split by rows", "[stripe][eq4]") {
+    // Laser 1's row is 860 - 231545 / z, laser 2's 163 + 231545 / z: the sheets cross at 664 mm.
+    // Seabed behind the crossing at 720 mm (laser 2 at row 485, laser 1 at 538), a pipe in front
+    // of it with its top at 640 mm (laser 1 at 498, laser 2 at 525): the rows interleave, laser 2,
+    // 1, 2, 1. Split by rows, the same peaks read as a seabed at 617 mm under a pipe 23 mm high,
+    // with each seabed on the other laser's sheet. Neither reading may be used, with or without
+    // a hint: 720 and 617 mm lie closer than two hint tolerances.
+    const std::vector<ScenePeak> scene{{485, 0, 499, 800, 1279}, {498, 500, 799}, {525, 500, 799}, {538, 0, 499, 800, 1279}};
+    const auto a = attribute_scene(scene);
+    CHECK(a.status == Attribution::Ambiguous);
+    CHECK_FALSE(a.regions[0].found);
+    CHECK_FALSE(a.regions[1].found);
+    CHECK(attribute_scene(scene, hint_at(720)).status == Attribution::Ambiguous);
+    CHECK(attribute_scene(scene, hint_at(617)).status == Attribution::Ambiguous);
+}
+
+TEST_CASE("converging mounting: a seabed at the sheets' crossing is both lasers' stripe, not attributed", "[stripe][eq4]") {
+    // Seabed at 664 mm: both stripes on row 512; a pipe top at 580 mm: laser 1 at 461, laser 2 at
+    // 562. Rows cannot split the seabed stripe; the reading with seabeds on 461 and 562 (about
+    // 790 mm) and the true seabed as a raised surface must not win either.
+    const std::vector<ScenePeak> scene{{461, 500, 799}, {512, 0, 499, 800, 1279, 4000}, {562, 500, 799}};
+    const auto a = attribute_scene(scene);
+    CHECK(a.status == Attribution::Ambiguous);
+    CHECK(attribute_scene(scene, hint_at(664)).status == Attribution::Ambiguous);
+    CHECK(attribute_scene(scene, hint_at(790)).status == Attribution::Ambiguous);
+}
+
+TEST_CASE("converging mounting: two pipe peaks either laser could light near the crossing are not shared out by rows",
+          "[stripe][eq4]") {
+    // Seabed at 740 mm behind the crossing (laser 2 at 476, laser 1 at 547), a pipe top at 650 mm
+    // just in front of it (laser 1 at 504, laser 2 at 519). Each pipe peak is also the other
+    // laser's at 679 mm; rows alone would give 504 to laser 2 and 519 to laser 1.
+    const std::vector<ScenePeak> scene{{476, 0, 499, 800, 1279}, {504, 500, 799}, {519, 500, 799}, {547, 0, 499, 800, 1279}};
+    CHECK(attribute_scene(scene).status == Attribution::Ambiguous);
+    CHECK(attribute_scene(scene, hint_at(740)).status == Attribution::Ambiguous);
 }

@@ -68,9 +68,11 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
         extract_stripe(frame, attribution.regions[laser], *geometry_.lasers[laser], result_.stripes[laser]);
         columns_behind += pipe_search_.columns_behind_seabed;
     }
-    // The hint chose between mirror readings; a stripe behind the chosen seabed says the seabed was
-    // not in the rows at all (a wide pipe's top read as the seabed of the mirror reading): refuse.
-    if (result_.attribution == Attribution::ResolvedByHint && columns_behind >= settings_.min_pipe_columns) {
+    // A stripe behind its seabed says the seabed was not what the attribution took it for: a wide
+    // pipe's top read as the seabed of a mirror reading, or a converging sensor's stripes that cross
+    // in the image (a pipe in front of the sheets' crossing on a seabed behind it), split by rows.
+    if ((result_.attribution == Attribution::ResolvedByHint || result_.attribution == Attribution::Unique) &&
+        columns_behind >= settings_.min_pipe_columns) {
         result_.attribution = Attribution::Ambiguous;
         result_.stripes[0] = StripeProfile{};
         result_.stripes[1] = StripeProfile{};

@@ -1,5 +1,7 @@
 #include "slv/stripe/peak_footprints.hpp"
 
+#include <bit>
+
 namespace slv::stripe {
 namespace {
 constexpr int kBackgroundOffset = 8;  // rows from a peak's row to its background samples
@@ -15,6 +17,19 @@ bool share_columns(const PeakFootprints& f, std::uint8_t p, std::uint8_t q) {
     }
     const int smaller = f.columns[p] < f.columns[q] ? f.columns[p] : f.columns[q];
     return 2 * shared > smaller;
+}
+
+// First and last set sample of a footprint, or false if it is empty.
+bool footprint_span(const PeakFootprints& f, std::uint8_t p, int& first, int& last) {
+    first = -1;
+    last = -1;
+    for (int w = 0; w < kFootprintWords; ++w) {
+        const std::uint32_t x = f.bits[p][static_cast<std::size_t>(w)];
+        if (x == 0) continue;
+        if (first < 0) first = w * 32 + std::countr_zero(x);
+        last = w * 32 + 31 - std::countl_zero(x);
+    }
+    return first >= 0;
 }
 }  // namespace
 
@@ -67,6 +82,17 @@ void find_peak_footprints(const image::ImageView& image, const RowPeak* peaks, s
     for (std::uint8_t p = 0; p < count; ++p) {
         for (std::uint8_t q = 0; q < count; ++q) {
             if (share_columns(out, p, q)) out.overlaps[p] = static_cast<std::uint8_t>(out.overlaps[p] | (1U << q));
+        }
+    }
+    int first[kMaxRowPeaks], last[kMaxRowPeaks];
+    bool any[kMaxRowPeaks];
+    for (std::uint8_t p = 0; p < count; ++p) any[p] = footprint_span(out, p, first[p], last[p]);
+    for (std::uint8_t p = 0; p < count; ++p) {
+        for (std::uint8_t q = 0; q < count; ++q) {
+            if (p == q || !any[p] || !any[q]) continue;
+            if (first[p] + kEncloseMargin <= first[q] && last[p] >= last[q] + kEncloseMargin) {
+                out.encloses[p] = static_cast<std::uint8_t>(out.encloses[p] | (1U << q));
+            }
         }
     }
     out.valid = true;

@@ -4,6 +4,7 @@ namespace slv::stripe {
 namespace {
 
 constexpr std::int8_t kNone = -1;
+constexpr std::int8_t kBoth = 2;  // the seabed peak of both lasers (their sheets cross at its depth)
 
 // Depth of every peak on each laser's sheet, -1 where that sheet cannot be imaged at the peak's
 // row. A row peak sums a whole row; its depth is taken at the middle column, or at a quarter of
@@ -37,6 +38,12 @@ struct Hypothesis {
     // Both lasers have a seabed, or the one that has it is nearer than both stripes can be seen: an
     // incomplete hypothesis leaves out a stripe that should be in the image.
     bool complete = false;
+    // Rows cannot separate the two lasers' stripes: both lasers' seabed is the same peak (a
+    // converging sensor's seabed at the sheets' crossing), or their peaks interleave in rows (a
+    // pipe in front of the crossing on a seabed behind it: the stripes cross in the image). Such a
+    // reading is never used, only weighed against the others, so that the mirror reading beside it
+    // cannot win unchallenged.
+    bool inseparable = false;
 };
 
 std::int32_t distance(std::int32_t a, std::int32_t b) { return a > b ? a - b : b - a; }
@@ -47,21 +54,21 @@ bool rows_separate(const std::array<std::int8_t, kMaxRowPeaks>& owner, std::uint
     int first[2] = {count, count}, last[2] = {-1, -1};
     for (std::uint8_t p = 0; p < count; ++p) {
         const std::int8_t laser = owner[p];
-        if (laser == kNone) continue;
+        if (laser == kNone || laser == kBoth) continue;
         first[laser] = p < first[laser] ? p : first[laser];
         last[laser] = p;
     }
     return last[0] < 0 || last[1] < 0 || last[0] < first[1] || last[1] < first[0];
 }
 
-// rows_separate, and no laser has two peaks on the same columns.
-bool lasers_separable(const std::array<std::int8_t, kMaxRowPeaks>& owner, std::uint8_t count, const PeakFootprints& footprints) {
+// True if no laser has two peaks on the same columns (its sheet meets the scene once a column).
+bool footprints_distinct(const std::array<std::int8_t, kMaxRowPeaks>& owner, std::uint8_t count, const PeakFootprints& footprints) {
     for (std::uint8_t p = 0; p < count; ++p) {
         for (std::uint8_t q = 0; q < p; ++q) {
-            if (owner[p] != kNone && owner[q] == owner[p] && footprints_overlap(footprints, p, q)) return false;
+            if (owner[p] != kNone && owner[p] != kBoth && owner[q] == owner[p] && footprints_overlap(footprints, p, q)) return false;
         }
     }
-    return rows_separate(owner, count);
+    return true;
 }
 
 Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uint8_t count, const PeakDepths& d,
@@ -69,14 +76,16 @@ Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uin
     Hypothesis h;
     h.seabed[0] = a;
     h.seabed[1] = b;
-    if ((a == kNone && b == kNone) || a == b) return h;
+    if (a == kNone && b == kNone) return h;
     if ((a != kNone && d.mm[0][a] < 0) || (b != kNone && d.mm[1][b] < 0)) return h;
     if (a != kNone && b != kNone && distance(d.mm[0][a], d.mm[1][b]) > s.max_seabed_step_mm) return h;
+    // One peak is both seabeds only where both sheets put it at the same depth: their crossing.
+    if (a == b && distance(d.mm[0][a], d.mm[1][b]) >= 2 * std::int32_t{s.min_pipe_height_mm}) return h;
     bool claims[kMaxRowPeaks][2] = {};
     for (std::uint8_t p = 0; p < count; ++p) {
         h.laser_of_peak[p] = kNone;
         if (p == a || p == b) {
-            h.laser_of_peak[p] = p == a ? 0 : 1;
+            h.laser_of_peak[p] = a == b ? kBoth : (p == a ? 0 : 1);
             h.score += peaks[p].depth;
             continue;
         }
@@ -93,7 +102,11 @@ Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uin
             const std::int32_t height = d.mm[laser][seabed] - d.mm[laser][p];
             const bool raised = height >= s.min_pipe_height_mm && height <= s.max_pipe_height_mm;
             const bool level = distance(height, 0) < s.min_pipe_height_mm;
-            claims[p][laser] = (raised || level) && !footprints_overlap(footprints, p, static_cast<std::uint8_t>(seabed));
+            const auto seabed_peak = static_cast<std::uint8_t>(seabed);
+            // A raised surface lies between columns of its seabed, never around them (the mirror
+            // reading of a converging sensor: seabed and pipe swapped).
+            claims[p][laser] = ((raised && !footprint_encloses(footprints, p, seabed_peak)) || level) &&
+                               !footprints_overlap(footprints, p, seabed_peak);
             behind_all = behind_all && height < -2 * std::int32_t{s.min_pipe_height_mm};
         }
         if (claims[p][0] != claims[p][1]) {
@@ -111,16 +124,24 @@ Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uin
         bool free[2] = {true, true};
         for (std::uint8_t q = 0; q < count; ++q) {
             const std::int8_t owner = h.laser_of_peak[q];
-            if (q != p && owner != kNone && footprints_overlap(footprints, p, q)) free[owner] = false;
+            if (q != p && owner != kNone && footprints_overlap(footprints, p, q)) {
+                if (owner == kBoth) {
+                    free[0] = free[1] = false;
+                } else {
+                    free[owner] = false;
+                }
+            }
         }
         if (free[0] != free[1]) {
             h.laser_of_peak[p] = free[0] ? 0 : 1;
             h.score += peaks[p].depth;
         }
     }
-    // Peaks still claimed by both: of the ways to share them out, keep those where the lasers' rows
-    // do not interleave and no laser has two peaks on the same columns; a peak every such way gives
-    // to one laser is that laser's. Up to kMaxJointPeaks are shared out jointly (16 ways).
+    // Peaks still claimed by both: of the ways to share them out, keep those where no laser has two
+    // peaks on the same columns and the lasers' rows do not interleave; a peak every such way gives
+    // to one laser is that laser's. A way whose rows interleave is as real (stripes that cross in
+    // the image), only not separable by rows: if one gives a peak to the other laser, the reading
+    // is inseparable. Up to kMaxJointPeaks are shared out jointly (16 ways).
     constexpr int kMaxJointPeaks = 4;
     std::uint8_t open[kMaxJointPeaks];
     int open_count = 0;
@@ -134,13 +155,29 @@ Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uin
     }
     int agreed[kMaxJointPeaks];  // -1: no valid way yet; 0/1: every valid way so far agrees; 2: they differ
     for (int i = 0; i < open_count; ++i) agreed[i] = -1;
+    std::uint32_t interleaved = 0;  // bit m: way m is valid but its rows interleave
     for (int mask = 0; mask < (1 << open_count); ++mask) {
         std::array<std::int8_t, kMaxRowPeaks> owner = h.laser_of_peak;
         for (int i = 0; i < open_count; ++i) owner[open[i]] = static_cast<std::int8_t>((mask >> i) & 1);
-        if (!lasers_separable(owner, count, footprints)) continue;
+        if (!footprints_distinct(owner, count, footprints)) continue;
+        if (!rows_separate(owner, count)) {
+            interleaved |= 1U << mask;
+            continue;
+        }
         for (int i = 0; i < open_count; ++i) {
             const int laser = (mask >> i) & 1;
             agreed[i] = agreed[i] < 0 ? laser : (agreed[i] == laser ? laser : 2);
+        }
+    }
+    // An interleaved way that gives an agreed peak to the other laser, where both sheets put that
+    // peak at nearly one depth (either laser could light that surface: near the sheets' crossing).
+    bool crossing_way = false;
+    for (int mask = 0; mask < (1 << open_count); ++mask) {
+        if (((interleaved >> mask) & 1U) == 0) continue;
+        for (int i = 0; i < open_count; ++i) {
+            const int laser = (mask >> i) & 1;
+            const bool near_crossing = distance(d.mm[0][open[i]], d.mm[1][open[i]]) <= s.max_seabed_step_mm;
+            crossing_way = crossing_way || ((agreed[i] == 0 || agreed[i] == 1) && agreed[i] != laser && near_crossing);
         }
     }
     for (int i = 0; i < open_count; ++i) {
@@ -151,8 +188,14 @@ Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uin
             ++h.contested;
         }
     }
-    if (!rows_separate(h.laser_of_peak, count)) return h;
     h.valid = true;
+    h.inseparable = a == b || crossing_way || !rows_separate(h.laser_of_peak, count);
+    // A peak left to neither laser where both sheets put it at the same depth: both lasers' stripes
+    // meet in its rows (a surface at the crossing), and whichever region holds them mixes the two.
+    for (std::uint8_t p = 0; p < count && !h.inseparable; ++p) {
+        h.inseparable = claims[p][0] && claims[p][1] && h.laser_of_peak[p] == kNone &&
+                        distance(d.mm[0][p], d.mm[1][p]) < 2 * std::int32_t{s.min_pipe_height_mm};
+    }
     const std::int8_t alone = a == kNone ? b : a;
     h.complete = (a != kNone && b != kNone) || d.mm[a == kNone ? 1 : 0][alone] < s.pair_min_depth_mm;
     return h;
@@ -161,7 +204,9 @@ Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uin
 // True if the two hypotheses give some peak to different lasers.
 bool conflict(const Hypothesis& x, const Hypothesis& y, std::uint8_t count) {
     for (std::uint8_t p = 0; p < count; ++p) {
-        if (x.laser_of_peak[p] != kNone && y.laser_of_peak[p] != kNone && x.laser_of_peak[p] != y.laser_of_peak[p]) return true;
+        const std::int8_t lx = x.laser_of_peak[p];
+        const std::int8_t ly = y.laser_of_peak[p];
+        if (lx != kNone && ly != kNone && lx != kBoth && ly != kBoth && lx != ly) return true;
     }
     return false;
 }
@@ -277,7 +322,7 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
     for (int i = 0; i < n; ++i) {
         rival = rival || (i != best && contender(i) && conflict(hypotheses[i], hypotheses[best], count));
     }
-    if (!rival) {
+    if (!rival && !hypotheses[best].inseparable) {
         out.status = Attribution::Unique;
         build_regions(hypotheses[best], peaks, count, d, settings, out);
         return out;
@@ -302,7 +347,7 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
         const std::int32_t dev = hint_deviation(hypotheses[i], d, hint);
         decided = dev >= 0 && dev >= chosen_dev + 2 * std::int32_t{settings.hint_tolerance_mm};
     }
-    if (!decided) {
+    if (!decided || hypotheses[chosen].inseparable) {
         out.status = Attribution::Ambiguous;
         out.unattributed_peaks = count;
         return out;

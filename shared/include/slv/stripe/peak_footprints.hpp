@@ -23,7 +23,12 @@ struct PeakFootprints {
     // Bit q of overlaps[p]: peaks p and q share more than half of the smaller footprint's columns
     // (worked out once per frame; the attribution asks for every pair in up to 81 hypotheses).
     std::array<std::uint8_t, kMaxRowPeaks> overlaps{};
+    // Bit q of encloses[p]: peak p's footprint reaches at least kEncloseMargin samples beyond both
+    // ends of peak q's (a surface seen on both sides of q's columns).
+    std::array<std::uint8_t, kMaxRowPeaks> encloses{};
 };
+
+inline constexpr std::uint8_t kEncloseMargin = 2;  // samples (16 columns) beyond each end
 
 // In each sampled column, the brightest pixel of the rows v-2..v+2 around each peak; the column is
 // in the peak's footprint when that pixel lies above the background (the darkest of those values
@@ -32,6 +37,14 @@ struct PeakFootprints {
 // pixel reads.
 void find_peak_footprints(const image::ImageView& image, const RowPeak* peaks, std::uint8_t count,
                           std::uint8_t min_contrast, PeakFootprints& out);
+
+// True if peak p's footprint extends beyond both ends of peak q's (false without footprints). A
+// raised surface (a pipe) lies between columns where its laser's seabed shows: it can never have
+// its own seabed only in the middle of its columns, as the mirror reading of a converging sensor
+// would have it (seabed and pipe swapped).
+[[nodiscard]] inline bool footprint_encloses(const PeakFootprints& f, std::uint8_t p, std::uint8_t q) {
+    return f.valid && ((f.encloses[p] >> q) & 1U) != 0;
+}
 
 // True if peaks p and q share more than half of the smaller footprint's columns (false without footprints).
 [[nodiscard]] inline bool footprints_overlap(const PeakFootprints& f, std::uint8_t p, std::uint8_t q) {

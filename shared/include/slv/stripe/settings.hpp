@@ -33,7 +33,7 @@ struct ExtractionSettings {
     // pitch over the distance between the sheets): larger differences are not one seabed. 1..4000 mm.
     std::uint16_t max_seabed_step_mm = 120;
     // A row peak farther than this in front of a laser's seabed is not that laser's pipe. 1..4000 mm.
-    std::uint16_t max_pipe_height_mm = 400;
+    std::uint16_t max_pipe_height_mm = 320;
     // A second attribution of the row peaks to the lasers that explains at least this fraction of
     // what the best one explains makes the frame ambiguous (Q0.8, 1..256; 256: only exact ties).
     std::uint16_t ambiguity_ratio_q8 = 224;
