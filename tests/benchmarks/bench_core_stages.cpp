@@ -87,7 +87,7 @@ void stage_column_centres(StageState& s) {
 }
 
 // The centres put on the laser's sheet (table lookups), the seabed line and pipe segment search,
-// the walk to the pipe's ends, and the copy of the centres into the frame result.
+// the walk to the pipe's ends, the pipe's shape check, and the copy of the centres into the frame result.
 void stage_pipe_segment(StageState& s) {
     for (std::size_t k = 0; k < 2; ++k) {
         const PieceSettings pieces{s.settings.piece_jump,          s.settings.max_column_gap,
@@ -106,6 +106,7 @@ void stage_pipe_segment(StageState& s) {
             PipeEnds ends;
             extend_pipe_ends(s.view, s.regions[k].rows, *s.geometry.lasers[k], ends_settings, s.search, s.centres[k],
                              profile.column_class, ends);
+            benchmark::DoNotOptimize(segment_nearest_at_ends(s.search, profile.column_class, s.settings.min_pipe_height_mm));
         }
         for (std::uint16_t u = 0; u < s.view.width; ++u) {
             const bool valid = profile.column_class[u] != ColumnClass::None;

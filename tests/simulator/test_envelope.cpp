@@ -139,8 +139,7 @@ TEST_CASE("envelope: a reduced sweep over both mountings holds the product's bou
 // The bounds the extraction already holds, in CI (ctest runs everything but "[envelope]"): on the
 // reduced sweep, no features where the pipe cannot be seen (both mountings, the converging one with
 // the modelled DVL hint as well) and no centre on the wrong sheet with parallel lasers. Converging
-// sheets still put centres on the wrong sheet near their crossing (docs/accuracy.md): that bound
-// stays in "[envelope]".
+// sheets are held to no wrong sheet where it is hardest, around their crossing (the next test).
 TEST_CASE("envelope: the reduced sweep never finds features where the pipe cannot be seen, parallel lasers never use the wrong sheet",
           "[sim][envelope-safety]") {
     const std::vector<ReducedSweep> reduced(std::begin(kReducedSweeps), std::end(kReducedSweeps));
@@ -332,4 +331,36 @@ TEST_CASE("envelope: the records do not depend on the threading, the cases come 
     CHECK(build_sweep(*find_sweep("diameter"), Mounting::Parallel, seed1).cases.back().scene == first.cases.back().scene);
     CHECK(build_sweep(*find_sweep("diameter"), Mounting::Parallel, seed2).cases.back().scene != first.cases.back().scene);
     CHECK(static_cast<int>(first.cases.size()) == find_sweep("diameter")->frames);
+}
+
+// Converging sheets cross about 675 mm from the camera: a pipe standing in front of the crossing on
+// a seabed behind it makes the stripes cross in the image, a seabed at the crossing puts both
+// stripes on one row, and a surface near it can be either laser's. The code before a6a5f3e put
+// thousands of centres on the wrong sheet on these frames; now such frames are refused instead.
+TEST_CASE("envelope: converging sheets around their crossing never put a centre on the wrong sheet",
+          "[sim][envelope-safety]") {
+    std::vector<Sweep> sweeps;
+    for (const char* name : {"free-span", "rising-leg", "diameter"}) {
+        SweepDefinition d = *find_sweep(name);
+        d.height_reference = HeightReference::Seabed;
+        d.swept = Parameter::Height;
+        d.swept_range = {640.0, 760.0};
+        d.ranges.top_mm = {60.0, 280.0};
+        d.ranges.min_clearance_diameters = 1.0;
+        SweepOptions options;
+        options.frames_per_sweep = 6;
+        sweeps.push_back(build_sweep(d, Mounting::Converging, options));
+    }
+    for (const bool dvl_hint : {false, true}) {
+        RunOptions options;
+        options.dvl_hint = dvl_hint;
+        const std::vector<FrameRecord> records = run_sweeps(sweeps, options);
+        REQUIRE(records.size() == 18);
+        const SweepSummary all = total(summarise(records), Mounting::Converging);
+        INFO((dvl_hint ? "with" : "without") << " the DVL hint");
+        CHECK(all.clean.wrong_sheet == 0);
+        CHECK(all.noisy.wrong_sheet == 0);
+        CHECK(all.clean.false_features == 0);
+        CHECK(all.noisy.false_features == 0);
+    }
 }

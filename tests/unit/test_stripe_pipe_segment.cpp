@@ -201,3 +201,25 @@ TEST_CASE("an empty profile has no pieces", "[stripe][pipe]") {
     REQUIRE(c->search.status == StripeStatus::NotFound);
     REQUIRE(c->search.piece_count == 0);
 }
+
+TEST_CASE("a pipe is nearest in its middle; a segment nearest at its ends is another laser's stripe", "[stripe][pipe]") {
+    // Over columns 400-700 the stripe follows an arc: rows 630 in the middle, 650 at the ends (a
+    // pipe's top, 83 mm above the seabed at 500 mm, falling to 45 mm at the silhouette), or the
+    // same arc upside down (a trough: what a converging sensor's pipe looks like on the other sheet).
+    for (const bool trough : {false, true}) {
+        auto c = std::make_unique<Case>();
+        c->line(0, 389, 670 * 256);
+        for (std::uint16_t u = 400; u <= 700; ++u) {
+            const double x = (u - 550) / 150.0;  // -1..1
+            const double row = trough ? 630.0 + 20.0 * (1.0 - x * x) : 650.0 - 20.0 * (1.0 - x * x);
+            c->line(u, u, static_cast<std::int32_t>(row * 256.0));
+        }
+        c->line(711, 1279, 670 * 256);
+        find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
+        INFO((trough ? "trough" : "arc"));
+        REQUIRE(c->search.status == StripeStatus::PipeFound);
+        CHECK(segment_nearest_at_ends(c->search, c->classes, 10) == trough);
+        // The margin: averaged over the fifths, the ends stand about 25 mm off the middle, not 40.
+        CHECK_FALSE(segment_nearest_at_ends(c->search, c->classes, 40));
+    }
+}

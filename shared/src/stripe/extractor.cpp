@@ -64,15 +64,21 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
     result_.unattributed_peaks = attribution.unattributed_peaks;
     result_.contested_peaks = attribution.contested_peaks;
     std::uint32_t columns_behind = 0;
+    bool trough = false;
     for (std::uint8_t laser = 0; laser < 2; ++laser) {
-        extract_stripe(frame, attribution.regions[laser], *geometry_.lasers[laser], result_.stripes[laser]);
+        StripeProfile& profile = result_.stripes[laser];
+        extract_stripe(frame, attribution.regions[laser], *geometry_.lasers[laser], profile);
         columns_behind += pipe_search_.columns_behind_seabed;
+        const bool has_segment = profile.status == StripeStatus::PipeFound || profile.status == StripeStatus::PipeAtImageEdge ||
+                                 profile.status == StripeStatus::PipeBeyondRegion;
+        trough = trough || (has_segment && segment_nearest_at_ends(pipe_search_, profile.column_class, settings_.min_pipe_height_mm));
     }
     // A stripe behind its seabed says the seabed was not what the attribution took it for: a wide
     // pipe's top read as the seabed of a mirror reading, or a converging sensor's stripes that cross
     // in the image (a pipe in front of the sheets' crossing on a seabed behind it), split by rows.
+    // A pipe segment shaped like a trough is the other laser's pipe on this laser's sheet.
     if ((result_.attribution == Attribution::ResolvedByHint || result_.attribution == Attribution::Unique) &&
-        columns_behind >= settings_.min_pipe_columns) {
+        (columns_behind >= settings_.min_pipe_columns || trough)) {
         result_.attribution = Attribution::Ambiguous;
         result_.stripes[0] = StripeProfile{};
         result_.stripes[1] = StripeProfile{};

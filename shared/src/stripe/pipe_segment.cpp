@@ -285,4 +285,32 @@ void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const 
     }
 }
 
+bool segment_nearest_at_ends(const PipeSearch& search, const std::array<ColumnClass, image::kMaxWidth>& classes,
+                             std::uint8_t min_height_mm) {
+    if (!search.seabed.found) return false;
+    const PipeSegment& segment = search.segment;
+    std::uint16_t pipe_columns = 0;
+    for (std::uint16_t u = segment.first_column; u <= segment.last_column; ++u) {
+        pipe_columns = static_cast<std::uint16_t>(pipe_columns + (classes[u] == ColumnClass::Pipe && search.on_sheet[u] ? 1 : 0));
+    }
+    if (pipe_columns < 5) return false;
+    // Heights Q4 mm (|h| < 2^16 for depths within the table's range), summed over <= 1280 columns: < 2^27.
+    std::int32_t sum[3] = {0, 0, 0};
+    std::int32_t n[3] = {0, 0, 0};
+    std::uint16_t k = 0;
+    for (std::uint16_t u = segment.first_column; u <= segment.last_column; ++u) {
+        if (classes[u] != ColumnClass::Pipe || !search.on_sheet[u]) continue;
+        const int fifth = 5 * k / pipe_columns;  // 0..4
+        ++k;
+        const int part = fifth == 0 ? 0 : (fifth == 2 ? 1 : (fifth == 4 ? 2 : -1));
+        if (part < 0) continue;
+        sum[part] += height_q4(search.w[u], search.seabed.at(search.s[u]));
+        ++n[part];
+    }
+    if (n[0] == 0 || n[1] == 0 || n[2] == 0) return false;
+    const std::int32_t margin = 16 * std::int32_t{min_height_mm};
+    const std::int32_t middle = sum[1] / n[1];
+    return sum[0] / n[0] >= middle + margin && sum[2] / n[2] >= middle + margin;
+}
+
 }  // namespace slv::stripe

@@ -93,4 +93,12 @@ struct PipeSearch {
 void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const triangulation::CompactSheetTable& sheet,
                        const PieceSettings& settings, PipeSearch& search, std::array<ColumnClass, image::kMaxWidth>& classes);
 
+// True if the pipe segment stands higher above the seabed line at its ends than in its middle by
+// min_height_mm or more (mean heights over its first, middle and last fifths of pipe columns). A
+// pipe's stripe is nearest in its middle (its top) and falls towards the silhouette on both sides;
+// a "pipe" nearest at its ends is another laser's stripe read on this laser's sheet (a converging
+// sensor's pipe, seen through the other sheet, turns into a trough).
+[[nodiscard]] bool segment_nearest_at_ends(const PipeSearch& search, const std::array<ColumnClass, image::kMaxWidth>& classes,
+                                           std::uint8_t min_height_mm);
+
 }  // namespace slv::stripe
