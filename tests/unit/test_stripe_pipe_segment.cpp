@@ -1,6 +1,8 @@
 // Stripe pieces, which of them lie on the pipe, and the pipe segment.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "linear_sheet.hpp"
@@ -222,4 +224,37 @@ TEST_CASE("a pipe is nearest in its middle; a segment nearest at its ends is ano
         // The margin: averaged over the fifths, the ends stand about 25 mm off the middle, not 40.
         CHECK_FALSE(segment_nearest_at_ends(c->search, c->classes, 40));
     }
+}
+
+TEST_CASE("a partly buried pipe rises out of the seabed without a jump: its ends are where it meets the seabed", "[stripe][pipe]") {
+    // Seabed at 500 mm (row 670); a pipe of radius 60 mm with its axis 30 mm below the seabed under
+    // columns 640 +- 208 (4 columns a mm): the stripe climbs smoothly to 30 mm and back, one piece.
+    auto c = std::make_unique<Case>();
+    for (std::uint16_t u = 0; u < 1280; ++u) {
+        const double x = (u - 640.0) / 4.0;
+        const double h = std::max(0.0, std::sqrt(std::max(0.0, 3600.0 - x * x)) - 30.0);
+        c->line(u, u, row_q8_at_depth(500.0 - h));
+    }
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
+    REQUIRE(c->search.piece_count == 1);
+    REQUIRE(c->search.status == StripeStatus::PipeFound);
+    // The flank meets the seabed 52 mm (208 columns) from the axis; the raised columns (10 mm up)
+    // start 44.7 mm out, 29 columns inside: the ends are walked and extrapolated down to the seabed.
+    CHECK(std::abs(int{c->search.segment.first_column} - 432) <= 3);
+    CHECK(std::abs(int{c->search.segment.last_column} - 848) <= 3);
+    CHECK(c->classes[640] == ColumnClass::Pipe);
+    CHECK(c->classes[300] == ColumnClass::Seabed);
+    // The seabed line is refitted without the bump: the seabed beside it lies on the line.
+    CHECK(std::abs(height_q4(c->search.w[200], c->search.seabed.at(c->search.s[200]))) <= 8);  // 0.5 mm
+}
+
+TEST_CASE("a bump lower than min_pipe_height_mm is no buried pipe", "[stripe][pipe]") {
+    auto c = std::make_unique<Case>();
+    for (std::uint16_t u = 0; u < 1280; ++u) {
+        const double x = (u - 640.0) / 4.0;
+        const double h = std::max(0.0, std::sqrt(std::max(0.0, 3600.0 - x * x)) - 52.0);  // 8 mm crown
+        c->line(u, u, row_q8_at_depth(500.0 - h));
+    }
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
+    CHECK(c->search.status == StripeStatus::NoPipe);
 }

@@ -185,6 +185,141 @@ SeabedLine find_seabed(PipeSearch& search, const SeabedLine* own, const PieceSet
     return best;
 }
 
+// Heights (Q4 mm) of the on-sheet columns of seabed pieces above a line; 0 elsewhere.
+void column_heights(const PipeSearch& search, const SeabedLine& line, std::int32_t* height) {
+    for (std::uint8_t i = 0; i < search.piece_count; ++i) {
+        const StripePiece& piece = search.pieces[i];
+        const bool seabed = piece.piece_class == PieceClass::Seabed || piece.piece_class == PieceClass::Between;
+        for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
+            height[u] = seabed && search.on_sheet[u] ? height_q4(search.w[u], line.at(search.s[u])) : 0;
+        }
+    }
+}
+
+// The widest run of columns at least min_pipe_height_mm above the line inside one seabed piece
+// (gaps up to max_column_gap columns bridged). Returns its width (0: none).
+std::uint16_t widest_raised_run(const PipeSearch& search, const std::int32_t* height, const PieceSettings& settings,
+                                PipeSegment& run) {
+    const std::int32_t raised = 16 * std::int32_t{settings.min_pipe_height_mm};
+    std::uint16_t best = 0;
+    for (std::uint8_t i = 0; i < search.piece_count; ++i) {
+        const StripePiece& piece = search.pieces[i];
+        if (piece.piece_class != PieceClass::Seabed && piece.piece_class != PieceClass::Between) continue;
+        int first = -1, last = -1;
+        for (int u = piece.first; u <= piece.last + settings.max_column_gap + 1; ++u) {
+            const bool up = u <= piece.last && search.on_sheet[static_cast<std::size_t>(u)] &&
+                            height[static_cast<std::size_t>(u)] >= raised;
+            if (up) {
+                if (first < 0) first = u;
+                last = u;
+                continue;
+            }
+            if (first >= 0 && (u - last > settings.max_column_gap || u > piece.last)) {
+                const auto width = static_cast<std::uint16_t>(last - first + 1);
+                if (width > best) {
+                    best = width;
+                    run = PipeSegment{static_cast<std::uint16_t>(first), static_cast<std::uint16_t>(last)};
+                }
+                first = -1;
+            }
+        }
+    }
+    return best;
+}
+
+// Mean height (Q4 mm) of the on-sheet columns u-2..u+2; -1 if fewer than 3 of them are on the sheet.
+std::int32_t smoothed_height(const PipeSearch& search, const std::int32_t* height, int u) {
+    std::int32_t sum = 0, n = 0;
+    for (int k = u - 2; k <= u + 2; ++k) {
+        if (k < 0 || k >= static_cast<int>(image::kMaxWidth) || !search.on_sheet[static_cast<std::size_t>(k)]) continue;
+        sum += height[k];
+        ++n;
+    }
+    return n >= 3 ? sum / n : -1;
+}
+
+// The last column beyond a run end (step -1: leftwards) whose smoothed height is still above the
+// line (at most 256 columns on).
+std::uint16_t flank_foot(const PipeSearch& search, const std::int32_t* height, std::uint16_t end, int step) {
+    int u = end;
+    for (int k = 0; k < 256; ++k) {
+        const int next = u + step;
+        if (next < 0 || next >= static_cast<int>(image::kMaxWidth) || !search.on_sheet[static_cast<std::size_t>(next)]) break;
+        if (smoothed_height(search, height, next) <= 0) break;
+        u = next;
+    }
+    return static_cast<std::uint16_t>(u);
+}
+
+// Where a buried pipe's surface meets the seabed beyond a run end (step -1: leftwards): the walk
+// follows the falling flank while its smoothed height stays at least 2 mm, then extrapolates the
+// fall from 6 mm to 2 mm on to 0 mm (at most 16 columns). The raised run starts min_pipe_height_mm
+// up the flank, which on a pipe half buried lies tens of columns inside the silhouette.
+std::uint16_t contact_column(const PipeSearch& search, const std::int32_t* height, std::uint16_t end, int step) {
+    constexpr std::int32_t kHigh = 6 * 16, kLow = 2 * 16;  // Q4 mm
+    constexpr int kMaxWalk = 128, kMaxExtrapolation = 16;
+    int u = end, at_high = end, at_low = end;
+    for (int k = 0; k < kMaxWalk; ++k) {
+        const int next = u + step;
+        if (next < 0 || next >= static_cast<int>(image::kMaxWidth) || !search.on_sheet[static_cast<std::size_t>(next)]) break;
+        const std::int32_t h = smoothed_height(search, height, next);
+        if (h < kLow) break;
+        u = next;
+        if (h >= kHigh) at_high = u;
+        at_low = u;
+    }
+    const int fall = (at_low - at_high) * step;  // columns from 6 mm down to 2 mm, >= 0
+    int extra = fall / 2;                        // 2 mm more at the same rate
+    extra = extra > kMaxExtrapolation ? kMaxExtrapolation : extra;
+    int contact = at_low + step * extra;
+    // Only onto columns with a centre on the sheet: the boundary point keeps that column's row.
+    while (contact != at_low && !search.on_sheet[static_cast<std::size_t>(contact)]) contact -= step;
+    return static_cast<std::uint16_t>(contact);
+}
+
+// A partly buried pipe rises out of the seabed without a jump: its stripe stays one piece with the
+// seabed around it, and no piece is raised. Within the seabed pieces, the widest run of raised
+// columns is the pipe, measured from the seabed line refitted without it. Returns true if found.
+bool find_buried_segment(PipeSearch& search, const PieceSettings& settings, std::array<ColumnClass, image::kMaxWidth>& classes) {
+    if (!search.seabed.found) return false;
+    std::int32_t* const height = search.height.data();
+    PipeSegment run{};
+    column_heights(search, search.seabed, height);
+    if (widest_raised_run(search, height, settings, run) < settings.min_pipe_columns) return false;
+    // The line was fitted with the bump in it: refit it to the seabed pieces' columns beside the
+    // bump, out to where the flanks come down to the line, twice (the first refit still leans on
+    // the flanks' foot).
+    for (int pass = 0; pass < 2; ++pass) {
+        const std::uint16_t left = flank_foot(search, height, run.first_column, -1);
+        const std::uint16_t right = flank_foot(search, height, run.last_column, +1);
+        Sums sums;
+        for (std::uint8_t i = 0; i < search.piece_count; ++i) {
+            const StripePiece& piece = search.pieces[i];
+            if (piece.piece_class != PieceClass::Seabed && piece.piece_class != PieceClass::Between) continue;
+            for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
+                if (!search.on_sheet[u] || (u >= left && u <= right)) continue;
+                const std::int64_t cs = search.s[u], cw = search.w[u];
+                ++sums.n;
+                sums.s += cs;
+                sums.w += cw;
+                sums.ss += cs * cs;
+                sums.sw += cs * cw;
+            }
+        }
+        if (sums.n < 2 * std::int64_t{settings.min_pipe_columns}) return false;  // too little seabed beside it to trust a line
+        search.seabed = line_of(sums);
+        column_heights(search, search.seabed, height);
+        if (widest_raised_run(search, height, settings, run) < settings.min_pipe_columns) return false;
+    }
+    run.first_column = contact_column(search, height, run.first_column, -1);
+    run.last_column = contact_column(search, height, run.last_column, +1);
+    for (std::uint16_t u = run.first_column; u <= run.last_column; ++u) {
+        if (search.on_sheet[u] && classes[u] == ColumnClass::Seabed) classes[u] = ColumnClass::Pipe;
+    }
+    search.segment = run;
+    return true;
+}
+
 }  // namespace
 
 void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const triangulation::CompactSheetTable& sheet,
@@ -274,7 +409,9 @@ void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const 
         }
         i = static_cast<std::uint8_t>(j + 1);
     }
-    if (!found || best_span < settings.min_pipe_columns) return;
+    if (!found || best_span < settings.min_pipe_columns) {
+        if (!find_buried_segment(search, settings, classes)) return;
+    }
     const PipeSegment& segment = search.segment;
     if (segment.first_column <= settings.max_column_gap || segment.last_column + settings.max_column_gap >= width - 1) {
         search.status = StripeStatus::PipeAtImageEdge;

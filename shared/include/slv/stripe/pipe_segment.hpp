@@ -85,6 +85,8 @@ struct PipeSearch {
     std::array<std::int32_t, image::kMaxWidth> s{};
     std::array<std::int32_t, image::kMaxWidth> w{};
     std::array<bool, image::kMaxWidth> on_sheet{};
+    // Scratch of the buried-pipe search: each column's height above the seabed line, Q4 mm.
+    std::array<std::int32_t, image::kMaxWidth> height{};
 };
 
 // Classifies every centre of one laser's stripe and finds its pipe segment: the widest run of
