@@ -258,3 +258,19 @@ TEST_CASE("a bump lower than min_pipe_height_mm is no buried pipe", "[stripe][pi
     find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     CHECK(c->search.status == StripeStatus::NoPipe);
 }
+
+TEST_CASE("height_q4: a point's height above the seabed line, to 1/16 mm over the depth range", "[stripe][pipe]") {
+    // Both depths within the widest table range (114-1200 mm): |dw| < 2^24 / 114 < 2^18, unclamped.
+    for (double z_line = 114.0; z_line <= 1200.0; z_line += 37.0) {
+        for (double h = -50.0; h <= 320.0 && z_line - h >= 114.0; h += 7.3) {
+            if (z_line - h > 1200.0) continue;
+            const auto w = static_cast<std::int64_t>(16777216.0 / (z_line - h));
+            const auto w_line = static_cast<std::int64_t>(16777216.0 / z_line);
+            const double exact = 16.0 * (16777216.0 / static_cast<double>(w_line) - 16777216.0 / static_cast<double>(w));
+            INFO("z_line " << z_line << " h " << h);
+            CHECK(std::abs(height_q4(w, w_line) - exact) <= 1.5);
+        }
+    }
+    CHECK(height_q4(0, 1000) == 0);
+    CHECK(height_q4(1000, -1) == 0);
+}

@@ -282,6 +282,23 @@ std::uint16_t contact_column(const PipeSearch& search, const std::int32_t* heigh
 // columns is the pipe, measured from the seabed line refitted without it. Returns true if found.
 bool find_buried_segment(PipeSearch& search, const PieceSettings& settings, std::array<ColumnClass, image::kMaxWidth>& classes) {
     if (!search.seabed.found) return false;
+    // A quick look first (every 4th column: a run of min_pipe_columns has min_pipe_columns / 4 of
+    // them raised), so that a frame without a pipe pays a quarter of the heights.
+    const std::int32_t raised = 16 * std::int32_t{settings.min_pipe_height_mm};
+    const int needed = settings.min_pipe_columns / 4 > 1 ? settings.min_pipe_columns / 4 : 1;
+    bool candidate = false;
+    for (std::uint8_t i = 0; i < search.piece_count && !candidate; ++i) {
+        const StripePiece& piece = search.pieces[i];
+        if (piece.piece_class != PieceClass::Seabed && piece.piece_class != PieceClass::Between) continue;
+        int in_a_row = 0;
+        for (int u = piece.first; u <= piece.last && !candidate; u += 4) {
+            const auto cu = static_cast<std::size_t>(u);
+            const bool up = search.on_sheet[cu] && height_q4(search.w[cu], search.seabed.at(search.s[cu])) >= raised;
+            in_a_row = up ? in_a_row + 1 : 0;
+            candidate = in_a_row >= needed;
+        }
+    }
+    if (!candidate) return false;
     std::int32_t* const height = search.height.data();
     PipeSegment run{};
     column_heights(search, search.seabed, height);

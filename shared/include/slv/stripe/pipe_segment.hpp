@@ -57,10 +57,19 @@ inline constexpr int kSheetShiftS = 14;
 inline constexpr int kSheetShiftW = 12;
 
 // Height in mm Q4 of a point at w' in front of a seabed line's w_line: z_line - z =
-// (w - w_line) / (w w_line), with z = 2^24 / w'. |dw| < 2^19, shifted by 28: < 2^47; w w_line < 2^38.
+// 2^24 (w - w_line) / (w w_line), with z = 2^24 / w', so h_q4 = (dw 2^12) / (w w_line 2^-16).
+// One 32-bit division (the Cortex-M7 has it in hardware; a 64-bit one is a library call): w' < 2^19
+// (z > 32 mm) gives w w_line 2^-16 < 2^22, exact to 2^-16 relative at the far end of the range
+// (z = 1200 mm: about 3000). Within a depth range from 64 mm on, |dw| < 2^24 / 64 = 2^18; it is
+// clamped there so that dw 2^12 < 2^31 for any input.
 [[nodiscard]] inline std::int32_t height_q4(std::int64_t w, std::int64_t w_line) {
     if (w <= 0 || w_line <= 0) return 0;
-    return static_cast<std::int32_t>(((w - w_line) * (std::int64_t{1} << 28)) / (w * w_line));
+    constexpr std::int64_t kMaxDw = std::int64_t{1} << 18;
+    std::int64_t dw = w - w_line;
+    dw = dw > kMaxDw ? kMaxDw : (dw < -kMaxDw ? -kMaxDw : dw);
+    const auto den = static_cast<std::int32_t>((w * w_line) >> 16);
+    if (den <= 0) return 0;
+    return static_cast<std::int32_t>(dw * 4096) / den;
 }
 
 // The seabed line in (s', w'): w' = w0 + slope (s' - s0), slope Q16.
