@@ -97,11 +97,16 @@ TEST_CASE("a pipe filling most of the image is the pipe, not the seabed", "[stri
     CHECK(c->search.segment.first_column == 110);
     CHECK(c->search.segment.last_column == 1170);
     CHECK(c->search.pieces_behind_seabed == 0);
-    // Without the seabed peak's depth nothing tells the top from the seabed: the seabed is dropped.
+    // Without the seabed peak's depth the top's line wins by columns, with the outer pieces behind
+    // it; a seabed has nothing behind it, so the line is fitted again over everything flat and the
+    // outer pieces are the seabed on both sides of a raised pipe.
     s.seabed_depth_mm = -1;
     find_pipe_segment(c->centres, 1280, sheet(), s, c->search, c->classes);
-    CHECK(c->search.status != StripeStatus::PipeFound);
-    CHECK(c->search.pieces_behind_seabed == 2);
+    CHECK(c->search.status == StripeStatus::PipeFound);
+    CHECK(c->search.segment.first_column == 110);
+    CHECK(c->search.segment.last_column == 1170);
+    CHECK(c->search.pieces_behind_seabed == 0);
+    CHECK(c->classes[50] == ColumnClass::Seabed);
 }
 
 TEST_CASE("a piece behind the seabed is dropped and counted, never the pipe", "[stripe][pipe]") {

@@ -68,7 +68,7 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
     for (std::uint8_t laser = 0; laser < 2; ++laser) {
         StripeProfile& profile = result_.stripes[laser];
         extract_stripe(frame, attribution.regions[laser], *geometry_.lasers[laser], profile);
-        columns_behind += pipe_search_.columns_behind_seabed;
+        columns_behind += pipe_search_.columns_behind_first_line;
         const bool has_segment = profile.status == StripeStatus::PipeFound || profile.status == StripeStatus::PipeAtImageEdge ||
                                  profile.status == StripeStatus::PipeBeyondRegion;
         trough = trough || (has_segment && segment_nearest_at_ends(pipe_search_, profile.column_class, settings_.min_pipe_height_mm));
@@ -103,6 +103,7 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
     // The pipe search is shared by both lasers: a stripe that stops before it must not report the
     // other laser's columns behind the seabed.
     pipe_search_.columns_behind_seabed = 0;
+    pipe_search_.columns_behind_first_line = 0;
     if (!region.found) {
         return;
     }

@@ -185,26 +185,30 @@ SeabedLine find_seabed(PipeSearch& search, const SeabedLine* own, const PieceSet
     return best;
 }
 
-// Heights (Q4 mm) of the on-sheet columns of seabed pieces above a line; 0 elsewhere.
+// A piece not raised: on the seabed line, a little in front of it, or behind it (the line may be
+// the one a buried pipe's crown pulled up).
+bool flat(const StripePiece& piece) { return piece.piece_class != PieceClass::Raised; }
+
+// Heights (Q4 mm) of the on-sheet columns of flat pieces above a line; 0 elsewhere.
 void column_heights(const PipeSearch& search, const SeabedLine& line, std::int32_t* height) {
     for (std::uint8_t i = 0; i < search.piece_count; ++i) {
         const StripePiece& piece = search.pieces[i];
-        const bool seabed = piece.piece_class == PieceClass::Seabed || piece.piece_class == PieceClass::Between;
+        const bool seabed = flat(piece);
         for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
             height[u] = seabed && search.on_sheet[u] ? height_q4(search.w[u], line.at(search.s[u])) : 0;
         }
     }
 }
 
-// The widest run of columns at least min_pipe_height_mm above the line inside one seabed piece
-// (gaps up to max_column_gap columns bridged). Returns its width (0: none).
+// The widest run of columns at least min_pipe_height_mm above the line inside one flat piece (gaps
+// up to max_column_gap columns bridged). Returns its width (0: none).
 std::uint16_t widest_raised_run(const PipeSearch& search, const std::int32_t* height, const PieceSettings& settings,
                                 PipeSegment& run) {
     const std::int32_t raised = 16 * std::int32_t{settings.min_pipe_height_mm};
     std::uint16_t best = 0;
     for (std::uint8_t i = 0; i < search.piece_count; ++i) {
         const StripePiece& piece = search.pieces[i];
-        if (piece.piece_class != PieceClass::Seabed && piece.piece_class != PieceClass::Between) continue;
+        if (!flat(piece)) continue;
         int first = -1, last = -1;
         for (int u = piece.first; u <= piece.last + settings.max_column_gap + 1; ++u) {
             const bool up = u <= piece.last && search.on_sheet[static_cast<std::size_t>(u)] &&
@@ -225,6 +229,22 @@ std::uint16_t widest_raised_run(const PipeSearch& search, const std::int32_t* he
         }
     }
     return best;
+}
+
+// On-sheet columns of flat pieces in [from, to] less than min_pipe_height_mm off the line.
+std::uint16_t level_columns(const PipeSearch& search, const std::int32_t* height, int from, int to, std::int32_t raised) {
+    std::uint16_t n = 0;
+    for (std::uint8_t i = 0; i < search.piece_count; ++i) {
+        const StripePiece& piece = search.pieces[i];
+        if (!flat(piece)) continue;
+        const int first = piece.first > from ? piece.first : from;
+        const int last = piece.last < to ? piece.last : to;
+        for (int u = first; u <= last; ++u) {
+            const auto cu = static_cast<std::size_t>(u);
+            n = static_cast<std::uint16_t>(n + (search.on_sheet[cu] && abs32(height[cu]) < raised ? 1 : 0));
+        }
+    }
+    return n;
 }
 
 // Mean height (Q4 mm) of the on-sheet columns u-2..u+2; -1 if fewer than 3 of them are on the sheet.
@@ -278,10 +298,23 @@ std::uint16_t contact_column(const PipeSearch& search, const std::int32_t* heigh
 }
 
 // A partly buried pipe rises out of the seabed without a jump: its stripe stays one piece with the
-// seabed around it, and no piece is raised. Within the seabed pieces, the widest run of raised
-// columns is the pipe, measured from the seabed line refitted without it. Returns true if found.
-bool find_buried_segment(PipeSearch& search, const PieceSettings& settings, std::array<ColumnClass, image::kMaxWidth>& classes) {
+// seabed around it, and no piece is raised. Within the flat pieces, the widest run of raised
+// columns is the pipe, measured from the seabed line refitted without it; with that line no flat
+// piece may lie behind the seabed. Returns true if found (else `search` keeps its seabed line).
+bool find_buried_segment(PipeSearch& search, const SeabedLine* own, const PieceSettings& settings,
+                         std::array<ColumnClass, image::kMaxWidth>& classes) {
     if (!search.seabed.found) return false;
+    const SeabedLine found_line = search.seabed;
+    // Where pieces lie behind the line found, it may run over a buried pipe's crown: start from
+    // the least-squares line through all the flat pieces instead (the pieces keep their sums).
+    SeabedLine line = search.seabed;
+    if (search.pieces_behind_seabed > 0) {
+        Sums all;
+        for (std::uint8_t i = 0; i < search.piece_count; ++i) {
+            if (flat(search.pieces[i])) all.add(search.pieces[i]);
+        }
+        line = line_of(all);
+    }
     // A quick look first (every 4th column: a run of min_pipe_columns has min_pipe_columns / 4 of
     // them raised), so that a frame without a pipe pays a quarter of the heights.
     const std::int32_t raised = 16 * std::int32_t{settings.min_pipe_height_mm};
@@ -289,11 +322,11 @@ bool find_buried_segment(PipeSearch& search, const PieceSettings& settings, std:
     bool candidate = false;
     for (std::uint8_t i = 0; i < search.piece_count && !candidate; ++i) {
         const StripePiece& piece = search.pieces[i];
-        if (piece.piece_class != PieceClass::Seabed && piece.piece_class != PieceClass::Between) continue;
+        if (!flat(piece)) continue;
         int in_a_row = 0;
         for (int u = piece.first; u <= piece.last && !candidate; u += 4) {
             const auto cu = static_cast<std::size_t>(u);
-            const bool up = search.on_sheet[cu] && height_q4(search.w[cu], search.seabed.at(search.s[cu])) >= raised;
+            const bool up = search.on_sheet[cu] && height_q4(search.w[cu], line.at(search.s[cu])) >= raised;
             in_a_row = up ? in_a_row + 1 : 0;
             candidate = in_a_row >= needed;
         }
@@ -301,9 +334,9 @@ bool find_buried_segment(PipeSearch& search, const PieceSettings& settings, std:
     if (!candidate) return false;
     std::int32_t* const height = search.height.data();
     PipeSegment run{};
-    column_heights(search, search.seabed, height);
+    column_heights(search, line, height);
     if (widest_raised_run(search, height, settings, run) < settings.min_pipe_columns) return false;
-    // The line was fitted with the bump in it: refit it to the seabed pieces' columns beside the
+    // The line was fitted with the bump in it: refit it to the flat pieces' columns beside the
     // bump, out to where the flanks come down to the line, twice (the first refit still leans on
     // the flanks' foot).
     for (int pass = 0; pass < 2; ++pass) {
@@ -312,7 +345,7 @@ bool find_buried_segment(PipeSearch& search, const PieceSettings& settings, std:
         Sums sums;
         for (std::uint8_t i = 0; i < search.piece_count; ++i) {
             const StripePiece& piece = search.pieces[i];
-            if (piece.piece_class != PieceClass::Seabed && piece.piece_class != PieceClass::Between) continue;
+            if (!flat(piece)) continue;
             for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
                 if (!search.on_sheet[u] || (u >= left && u <= right)) continue;
                 const std::int64_t cs = search.s[u], cw = search.w[u];
@@ -324,10 +357,44 @@ bool find_buried_segment(PipeSearch& search, const PieceSettings& settings, std:
             }
         }
         if (sums.n < 2 * std::int64_t{settings.min_pipe_columns}) return false;  // too little seabed beside it to trust a line
-        search.seabed = line_of(sums);
-        column_heights(search, search.seabed, height);
+        line = line_of(sums);
+        column_heights(search, line, height);
         if (widest_raised_run(search, height, settings, run) < settings.min_pipe_columns) return false;
     }
+    // The seabed shows on both sides of a buried pipe (a bump at the image border is not seen
+    // whole anyway), and nothing flat lies behind it (the main search's rule).
+    if (level_columns(search, height, 0, run.first_column - 1, raised) < settings.min_pipe_columns ||
+        level_columns(search, height, run.last_column + 1, static_cast<int>(image::kMaxWidth) - 1, raised) < settings.min_pipe_columns) {
+        search.seabed = found_line;
+        return false;
+    }
+    std::uint8_t pieces_behind = 0;
+    std::uint16_t columns_behind = 0;
+    for (std::uint8_t i = 0; i < search.piece_count; ++i) {
+        const StripePiece& piece = search.pieces[i];
+        if (!flat(piece) || fit_of(piece, own[i], line, settings.seabed_tolerance_mm) != Fit::Behind) continue;
+        const std::int32_t mean_s = static_cast<std::int32_t>(piece.sum_s / piece.columns);
+        const std::int64_t mean_w = piece.sum_w / piece.columns;
+        if (height_q4(mean_w, line.at(mean_s)) >= -16 * 2 * std::int32_t{settings.seabed_tolerance_mm}) continue;
+        ++pieces_behind;
+        columns_behind = static_cast<std::uint16_t>(columns_behind + piece.columns);
+    }
+    if (columns_behind >= settings.min_pipe_columns) {
+        search.seabed = found_line;
+        return false;
+    }
+    search.seabed = line;
+    // Pieces the first line put behind the seabed are the seabed now.
+    for (std::uint8_t i = 0; i < search.piece_count; ++i) {
+        StripePiece& piece = search.pieces[i];
+        if (piece.piece_class != PieceClass::BehindSeabed) continue;
+        piece.piece_class = PieceClass::Seabed;
+        for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
+            if (search.on_sheet[u]) classes[u] = ColumnClass::Seabed;
+        }
+    }
+    search.pieces_behind_seabed = pieces_behind;
+    search.columns_behind_seabed = columns_behind;
     run.first_column = contact_column(search, height, run.first_column, -1);
     run.last_column = contact_column(search, height, run.last_column, +1);
     for (std::uint16_t u = run.first_column; u <= run.last_column; ++u) {
@@ -347,6 +414,7 @@ void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const 
     search.columns_off_sheet = 0;
     search.pieces_behind_seabed = 0;
     search.columns_behind_seabed = 0;
+    search.columns_behind_first_line = 0;
     search.piece_count = 0;
     // Each centre on the sheet: its (s', w'), if this laser's sheet images it within the depth range.
     const std::int64_t w_near = (std::int64_t{1} << 36) / settings.min_depth_mm;
@@ -401,6 +469,7 @@ void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const 
             if (search.on_sheet[u]) classes[u] = cls;
         }
     }
+    search.columns_behind_first_line = search.columns_behind_seabed;
     // Widest run of consecutive raised pieces (a dropped piece between them does not break it).
     bool found = false;
     std::uint16_t best_span = 0;
@@ -427,7 +496,7 @@ void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const 
         i = static_cast<std::uint8_t>(j + 1);
     }
     if (!found || best_span < settings.min_pipe_columns) {
-        if (!find_buried_segment(search, settings, classes)) return;
+        if (!find_buried_segment(search, own, settings, classes)) return;
     }
     const PipeSegment& segment = search.segment;
     if (segment.first_column <= settings.max_column_gap || segment.last_column + settings.max_column_gap >= width - 1) {

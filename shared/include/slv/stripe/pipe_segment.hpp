@@ -88,6 +88,9 @@ struct PipeSearch {
     std::uint16_t columns_off_sheet = 0;  // centres this laser's sheet cannot image within the depth range
     std::uint8_t pieces_behind_seabed = 0;
     std::uint16_t columns_behind_seabed = 0;  // the columns of those pieces
+    // Columns behind the line the piece search chose, before a buried pipe's refit may have moved
+    // it: what the extraction weighs as evidence that the stripe is not this laser's.
+    std::uint16_t columns_behind_first_line = 0;
     std::uint8_t piece_count = 0;
     std::array<StripePiece, kMaxPieces> pieces{};
     // Sheet coordinates of each column's centre (s' and w' as in StripePiece), valid where on_sheet.
