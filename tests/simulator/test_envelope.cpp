@@ -335,8 +335,9 @@ TEST_CASE("envelope: the records do not depend on the threading, the cases come 
 
 // Converging sheets cross about 675 mm from the camera: a pipe standing in front of the crossing on
 // a seabed behind it makes the stripes cross in the image, a seabed at the crossing puts both
-// stripes on one row, and a surface near it can be either laser's. The code before a6a5f3e put
-// thousands of centres on the wrong sheet on these frames; now such frames are refused instead.
+// stripes on one row, and a surface near it can be either laser's. Before a6a5f3e such frames put
+// thousands of centres on the wrong sheet (docs/accuracy.md), and at a6a5f3e one of these 18 still
+// did with the hint (a pipe read as a trough on the other sheet): now such frames are refused.
 TEST_CASE("envelope: converging sheets around their crossing never put a centre on the wrong sheet",
           "[sim][envelope-safety]") {
     std::vector<Sweep> sweeps;
