@@ -106,6 +106,9 @@ void stage_pipe_segment(StageState& s) {
             PipeEnds ends;
             extend_pipe_ends(s.view, s.regions[k].rows, *s.geometry.lasers[k], ends_settings, s.search, s.centres[k],
                              profile.column_class, ends);
+            // The silhouette columns are the boundary points and get no profile centre (as in extract()).
+            if (ends.added[0] > 0) profile.column_class[s.search.segment.first_column] = ColumnClass::None;
+            if (ends.added[1] > 0) profile.column_class[s.search.segment.last_column] = ColumnClass::None;
             benchmark::DoNotOptimize(segment_nearest_at_ends(s.search, profile.column_class, s.settings.min_pipe_height_mm));
         }
         for (std::uint16_t u = 0; u < s.view.width; ++u) {
