@@ -47,10 +47,12 @@ struct PeakAttribution {
 
 // Peaks sorted by row. Hypotheses: laser 1's seabed peak a and laser 2's b (or none); every other
 // peak goes to the laser for which it is a raised surface whose footprint does not cover that
-// laser's seabed peak's (to neither if both or none could claim it); the two lasers' peaks may not
-// interleave in rows (their regions could not be separated). A hypothesis scores the summed
+// laser's seabed peak's (to neither if both or none could claim it). A hypothesis scores the summed
 // depths of the peaks it explains. Hypotheses that leave out a stripe the image should show (a
 // seabed beyond pair_min_depth_mm with no seabed of the other laser) count only if no other does.
+// Readings rows cannot separate (the lasers' peaks interleave, one peak is both seabeds, a peak
+// either laser could light at one depth) are never used but rival the others: if one wins or ties,
+// the frame is Ambiguous.
 [[nodiscard]] PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const PeakFootprints& footprints,
                                               const ExtractionSettings& settings, const SheetGeometry& geometry,
                                               const DepthHint& hint);
