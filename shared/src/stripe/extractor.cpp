@@ -69,9 +69,7 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
         StripeProfile& profile = result_.stripes[laser];
         extract_stripe(frame, attribution.regions[laser], *geometry_.lasers[laser], profile);
         columns_behind += pipe_search_.columns_behind_first_line;
-        const bool has_segment = profile.status == StripeStatus::PipeFound || profile.status == StripeStatus::PipeAtImageEdge ||
-                                 profile.status == StripeStatus::PipeBeyondRegion;
-        trough = trough || (has_segment && segment_nearest_at_ends(pipe_search_, profile.column_class, settings_.min_pipe_height_mm));
+        trough = trough || (profile.pipe_segment_known() && segment_nearest_at_ends(pipe_search_, profile.column_class, settings_.min_pipe_height_mm));
     }
     // A stripe behind its seabed says the seabed was not what the attribution took it for: a wide
     // pipe's top read as the seabed of a mirror reading, or a converging sensor's stripes that cross

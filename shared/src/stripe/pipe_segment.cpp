@@ -33,6 +33,13 @@ struct Sums {
         ss += p.sum_ss;
         sw += p.sum_sw;
     }
+    void add(std::int64_t cs, std::int64_t cw) {  // one column's centre
+        ++n;
+        s += cs;
+        w += cw;
+        ss += cs * cs;
+        sw += cs * cw;
+    }
 };
 
 SeabedLine line_of(const Sums& sums) {
@@ -64,6 +71,18 @@ Fit fit_of(const StripePiece& p, const SeabedLine& own, const SeabedLine& line, 
     if (e1 < -band && e2 < -band) return Fit::Behind;
     if (e1 > band && e2 > band) return Fit::InFront;
     return Fit::Neither;
+}
+
+// Height (Q4 mm) of a piece's mean centre above a line.
+std::int32_t mean_height(const StripePiece& p, const SeabedLine& line) {
+    const auto mean_s = static_cast<std::int32_t>(p.sum_s / p.columns);
+    return height_q4(p.sum_w / p.columns, line.at(mean_s));
+}
+
+// A piece behind the line at both ends and by more than twice the tolerance on average: not this
+// line's seabed (another laser's light, a reflection, or the line is not the seabed).
+bool behind_line(const StripePiece& p, const SeabedLine& own, const SeabedLine& line, std::int32_t tolerance_mm) {
+    return fit_of(p, own, line, tolerance_mm) == Fit::Behind && mean_height(p, line) < -16 * 2 * tolerance_mm;
 }
 
 // Columns on the line minus twice the columns behind it (a seabed has nothing behind it).
@@ -348,12 +367,7 @@ bool find_buried_segment(PipeSearch& search, const SeabedLine* own, const PieceS
             if (!flat(piece)) continue;
             for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
                 if (!search.on_sheet[u] || (u >= left && u <= right)) continue;
-                const std::int64_t cs = search.s[u], cw = search.w[u];
-                ++sums.n;
-                sums.s += cs;
-                sums.w += cw;
-                sums.ss += cs * cs;
-                sums.sw += cs * cw;
+                sums.add(search.s[u], search.w[u]);
             }
         }
         if (sums.n < 2 * std::int64_t{settings.min_pipe_columns}) return false;  // too little seabed beside it to trust a line
@@ -372,10 +386,7 @@ bool find_buried_segment(PipeSearch& search, const SeabedLine* own, const PieceS
     std::uint16_t columns_behind = 0;
     for (std::uint8_t i = 0; i < search.piece_count; ++i) {
         const StripePiece& piece = search.pieces[i];
-        if (!flat(piece) || fit_of(piece, own[i], line, settings.seabed_tolerance_mm) != Fit::Behind) continue;
-        const std::int32_t mean_s = static_cast<std::int32_t>(piece.sum_s / piece.columns);
-        const std::int64_t mean_w = piece.sum_w / piece.columns;
-        if (height_q4(mean_w, line.at(mean_s)) >= -16 * 2 * std::int32_t{settings.seabed_tolerance_mm}) continue;
+        if (!flat(piece) || !behind_line(piece, own[i], line, settings.seabed_tolerance_mm)) continue;
         ++pieces_behind;
         columns_behind = static_cast<std::uint16_t>(columns_behind + piece.columns);
     }
@@ -448,11 +459,8 @@ void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const 
         StripePiece& piece = search.pieces[i];
         piece.piece_class = PieceClass::Seabed;
         if (search.seabed.found) {
-            const Fit f = fit_of(piece, own[i], search.seabed, settings.seabed_tolerance_mm);
-            const std::int32_t mean_s = static_cast<std::int32_t>(piece.sum_s / piece.columns);
-            const std::int64_t mean_w = piece.sum_w / piece.columns;
-            const std::int32_t height = height_q4(mean_w, search.seabed.at(mean_s));
-            if (f == Fit::Behind && height < -16 * 2 * std::int32_t{settings.seabed_tolerance_mm}) {
+            const std::int32_t height = mean_height(piece, search.seabed);
+            if (behind_line(piece, own[i], search.seabed, settings.seabed_tolerance_mm)) {
                 piece.piece_class = PieceClass::BehindSeabed;
                 ++search.pieces_behind_seabed;
                 search.columns_behind_seabed = static_cast<std::uint16_t>(search.columns_behind_seabed + piece.columns);
