@@ -129,6 +129,9 @@ void print_result(const stripe::FrameResult& r, double milliseconds) {
         if (s.has_pipe_peak) {
             std::printf(", pipe row %u", s.pipe_peak_row);
         }
+        if (s.region_bands == 2) {
+            std::printf("; rows %u-%u skipped (the other laser's stripe crosses this one)", s.band_gap_top, s.band_gap_bottom);
+        }
         std::printf("; Otsu threshold %u over background %u; blobs kept %u, removed %u\n", s.threshold, s.background,
                     s.blobs_kept, s.blobs_removed);
         int on_pipe = 0;
@@ -141,7 +144,8 @@ void print_result(const stripe::FrameResult& r, double milliseconds) {
                         s.pieces_behind_seabed);
         }
         if (s.pipe_segment_known()) {
-            std::printf("; pipe segment columns %u-%u", s.pipe.first_column, s.pipe.last_column);
+            std::printf("; pipe segment columns %u-%u (ends: %s, %s)", s.pipe.first_column, s.pipe.last_column,
+                        stripe::describe(s.pipe_end_stop[0]), stripe::describe(s.pipe_end_stop[1]));
         }
         std::printf("\n");
     }

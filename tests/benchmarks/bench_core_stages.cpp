@@ -28,6 +28,7 @@ struct StageState {
     std::array<Histogram, 2> histograms{};
     std::array<OtsuResult, 2> otsu{};
     std::array<std::uint8_t, 2> low{};
+    std::array<RunThresholds, 2> thresholds{};
     std::array<RunComponents, 2> components{};
     ColumnScratch scratch{};
     std::array<ColumnCentres, 2> centres{};
@@ -65,15 +66,14 @@ void stage_histogram(StageState& s) {
 void stage_otsu(StageState& s) {
     for (std::size_t k = 0; k < 2; ++k) {
         s.otsu[k] = otsu_threshold(s.histograms[k]);
-        const OtsuResult& o = s.otsu[k];
-        s.low[k] = static_cast<std::uint8_t>(
-            o.background_mean + ((o.threshold - o.background_mean) * s.settings.low_threshold_q8 + 128) / 256);
+        s.thresholds[k] = hysteresis_thresholds(s.otsu[k], s.settings.low_threshold_q8, s.settings.min_contrast);
+        s.low[k] = s.thresholds[k].low;
     }
 }
 
 void stage_label(StageState& s) {
     for (std::size_t k = 0; k < 2; ++k) {
-        s.components[k].label(s.view, s.regions[k].rows, RunThresholds{s.low[k], s.otsu[k].threshold});
+        s.components[k].label(s.view, s.regions[k].rows, s.thresholds[k]);
         s.components[k].filter_by_area(s.settings.min_blob_area);
     }
 }

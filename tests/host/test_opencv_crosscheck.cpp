@@ -489,9 +489,9 @@ TEST_CASE("Components: RunComponents areas equal connectedComponentsWithStats (8
                 check_runs_match_labels(*components, cv_components, s.region_top);
             }
             // Hysteresis on: the kept components are the OpenCV-derived kept set.
-            INFO("frame " << c.name << ", laser " << laser + 1 << ", hysteresis " << r.low << ".." << r.otsu);
+            INFO("frame " << c.name << ", laser " << laser + 1 << ", hysteresis " << r.low << ".." << r.seed);
             REQUIRE(components->label(slv::opencv_reference::image_view(c.image), {s.region_top, s.region_bottom},
-                                      {static_cast<std::uint8_t>(r.low), static_cast<std::uint8_t>(r.otsu)}));
+                                      {static_cast<std::uint8_t>(r.low), static_cast<std::uint8_t>(r.seed)}));
             components->filter_by_area(c.settings.min_blob_area);
             std::vector<int> kept_areas;
             cv::Mat kept_mask = cv::Mat::zeros(region.size(), CV_8U);

@@ -92,7 +92,7 @@ void label_components(const cv::Mat& region, const stripe::ExtractionSettings& s
         }
     }
     for (ReferenceComponent& component : stripe.components) {
-        component.kept = component.area >= settings.min_blob_area && component.brightest > stripe.otsu;
+        component.kept = component.area >= settings.min_blob_area && component.brightest > stripe.seed;
     }
 }
 
@@ -214,6 +214,7 @@ void extract_stripe(const cv::Mat& frame, const stripe::StripeRegion& found, con
         return;
     }
     stripe.low = low_threshold(stripe.background_mean, stripe.otsu, settings.low_threshold_q8);
+    stripe.seed = seed_threshold(stripe.background_mean, stripe.otsu, stripe.low, settings.min_contrast);
     label_components(region, settings, stripe);
     column_centres(region, settings, stripe);
     mark_on_sheet(sheet, settings, stripe);
@@ -256,6 +257,10 @@ int rounded_mean_of_bins(const cv::Mat& histogram, int lo, int hi) {
 
 int low_threshold(int background, int otsu, int low_threshold_q8) {
     return background + static_cast<int>(std::floor((otsu - background) * low_threshold_q8 / 256.0 + 0.5));
+}
+
+int seed_threshold(int background, int otsu, int low, int min_contrast) {
+    return std::max(low, std::min(otsu, background + 2 * min_contrast));
 }
 
 void run_reference_pipeline(const cv::Mat& frame, const stripe::ExtractionSettings& settings,

@@ -47,6 +47,7 @@ struct ReferenceStripe {
     int foreground_mean = 0; // rounded mean of the sampled pixels > otsu
     bool has_contrast = false;  // foreground - background >= min_contrast: components were labelled
     int low = 0;             // hysteresis low threshold: components grow over pixels > low
+    int seed = 0;            // a kept component holds a pixel > seed: min(otsu, background + 2 min_contrast), >= low
     cv::Mat labels;          // CV_32S, region-sized, from connectedComponentsWithStats (0 = background)
     std::vector<ReferenceComponent> components;  // index = label - 1
     std::vector<ReferenceColumn> columns;        // one per image column (empty if !has_contrast)
@@ -81,5 +82,7 @@ void run_reference_pipeline(const cv::Mat& frame, const stripe::ExtractionSettin
 [[nodiscard]] int rounded_mean_of_bins(const cv::Mat& histogram, int lo, int hi);
 // Low threshold of the hysteresis: background + (otsu - background) * q8 / 256, rounded half up.
 [[nodiscard]] int low_threshold(int background, int otsu, int low_threshold_q8);
+// Seed threshold of the hysteresis: Otsu's, capped at two contrasts above the background, not below low.
+[[nodiscard]] int seed_threshold(int background, int otsu, int low, int min_contrast);
 
 }  // namespace slv::opencv_reference

@@ -170,3 +170,80 @@ TEST_CASE("a frame of the wrong size is refused", "[stripe][extractor]") {
     REQUIRE(extractor.extract(f.view()).status == FrameStatus::FrameMismatch);
     REQUIRE(extractor.extract(slv::image::ImageView{}).status == FrameStatus::FrameMismatch);
 }
+
+namespace {
+
+// A converging mounting like the reference sensor's (full size): laser 1's stripe at row
+// 860 - 231545 / z, laser 2's at 163 + 231545 / z; the sheets cross at 665 mm.
+const slv::test::LinearSheetGeometry& converging_geometry() {
+    static const slv::test::LinearSheetGeometry g(
+        slv::test::LinearSheetModel{1280, 1024, 2500, 640, 300, 1200, {{860, -231545}, {163, 231545}}});
+    return g;
+}
+
+// A free span in front of the crossing over a seabed behind it: seabed at 700 mm (laser 1 at row
+// 529, laser 2 at 494), the pipe top at 480 mm (laser 1 at 378, laser 2 at 645) over columns
+// 500-800, a 4-column shadow beside it. The stripes cross in the image: in row order the peaks
+// are laser 1's pipe, laser 2's seabed, laser 1's seabed, laser 2's pipe. Split by rows, the same
+// peaks read as a seabed at 633 mm on the other sheets (sheets swapped on the seabed).
+FramePainter crossing_stripes_frame() {
+    FramePainter f(1280, 1024, 8);
+    for (int u = 0; u < 1280; ++u) {
+        const bool pipe = u >= 500 && u <= 800;
+        if (!pipe && u >= 496 && u <= 804) continue;  // shadow
+        const auto column = static_cast<std::uint16_t>(u);
+        f.tent(column, (pipe ? 378 : 529) * 256 + 64, 3, 180);
+        f.tent(column, (pipe ? 645 : 494) * 256 + 64, 3, 180);
+    }
+    return f;
+}
+
+}  // namespace
+
+TEST_CASE("converging sheets: stripes that cross in the image are extracted in two bands of rows each",
+          "[stripe][extractor]") {
+    const FramePainter f = crossing_stripes_frame();
+    static StripeExtractor extractor;
+    ExtractionSettings s = converging_geometry().settings();
+    REQUIRE(extractor.configure(s, converging_geometry().geometry()).ok);
+    // Without a hint both readings explain the peaks equally: nothing is attributed.
+    REQUIRE(extractor.extract(f.view()).status == FrameStatus::StripesAmbiguous);
+    CHECK(extractor.result().stripes[0].valid_columns == 0);
+
+    // The DVL says 700 mm: the crossing reading. Each laser's region is two bands that skip the
+    // other laser's stripe between them.
+    REQUIRE(extractor.configure(s, converging_geometry().geometry()).ok);
+    extractor.set_seabed_hint(700);
+    const FrameResult& r = extractor.extract(f.view());
+    REQUIRE(r.attribution == Attribution::ResolvedByHint);
+    REQUIRE(r.status == FrameStatus::FeaturesFound);
+    const StripeProfile& l1 = r.stripes[0];
+    const StripeProfile& l2 = r.stripes[1];
+    for (const StripeProfile* p : {&l1, &l2}) {
+        CHECK(p->region_bands == 2);
+        CHECK(p->status == StripeStatus::PipeFound);
+        CHECK(p->pipe.first_column == 500);
+        CHECK(p->pipe.last_column == 800);
+    }
+    CHECK(l1.band_gap_top > 378);
+    CHECK(l1.band_gap_top <= 494);
+    CHECK(l1.band_gap_bottom >= 494);
+    CHECK(l1.band_gap_bottom < 529);
+    CHECK(l2.band_gap_top > 494);
+    CHECK(l2.band_gap_bottom < 645);
+    CHECK(l1.seabed_peak_depth_mm >= 695);
+    CHECK(l1.seabed_peak_depth_mm <= 705);
+    // Every centre is its own laser's: laser 1 on rows 378 (pipe) and 529, laser 2 on 645 and 494.
+    for (std::uint16_t u = 0; u < 1280; ++u) {
+        const bool pipe = u >= 500 && u <= 800;
+        if (l1.column_class[u] != ColumnClass::None) {
+            REQUIRE(std::abs(l1.centre_v_q8[u] - ((pipe ? 378 : 529) * 256 + 64)) <= 16);
+        }
+        if (l2.column_class[u] != ColumnClass::None) {
+            REQUIRE(std::abs(l2.centre_v_q8[u] - ((pipe ? 645 : 494) * 256 + 64)) <= 16);
+        }
+    }
+    CHECK(l1.valid_columns > 1200);
+    CHECK(l2.valid_columns > 1200);
+    extractor.set_seabed_hint(0);
+}

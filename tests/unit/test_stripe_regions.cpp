@@ -247,17 +247,27 @@ TEST_CASE("a lone stripe nearer than both stripes can be seen goes to the laser 
     CHECK(attribute_peaks(peaks.data(), 1, PeakFootprints{}, s, near.geometry(), DepthHint{}).status == Attribution::Ambiguous);
 }
 
-TEST_CASE("the hint decides only when the mirror reading lies two tolerances farther from it", "[stripe][eq4]") {
+TEST_CASE("the hint decides only when the mirror reading lies a tolerance farther from it", "[stripe][eq4]") {
     // Converging seabed-only frame (rows 438 / 584): 550 mm, or 842 mm mirrored.
     const std::vector<RowPeak> peaks{{438, 2000}, {584, 2000}};
     DepthHint hint;
     hint.seabed_depth_mm[0] = hint.seabed_depth_mm[1] = 600;  // 50 from one, 242 from the other
-    CHECK(attribute(peaks, converging(), hint).status == Attribution::ResolvedByHint);
+    // The default tolerance at 600 mm: 20 mm + 6 % = 56 mm; 242 >= 50 + 56.
+    const PeakAttribution decided = attribute(peaks, converging(), hint);
+    CHECK(decided.status == Attribution::ResolvedByHint);
+    CHECK(decided.regions[0].seabed_peak_row == 438);
     ExtractionSettings s = converging().settings();
     s.region_half_width = 40;
-    s.hint_tolerance_mm = 100;  // 242 mm is less than 50 + 2 x 100 mm: undecided
+    s.hint_tolerance_mm = 160;  // 196 mm at 600 mm: 242 is less than 50 + 196 mm, undecided
     CHECK(attribute_peaks(peaks.data(), 2, PeakFootprints{}, s, converging().geometry(), hint).status ==
           Attribution::Ambiguous);
+    s.hint_tolerance_mm = 20;
+    s.hint_tolerance_permille = 300;  // the part that scales with depth: 20 + 180 mm, undecided too
+    CHECK(attribute_peaks(peaks.data(), 2, PeakFootprints{}, s, converging().geometry(), hint).status ==
+          Attribution::Ambiguous);
+    // A hint farther than its tolerance from every reading says nothing.
+    hint.seabed_depth_mm[0] = hint.seabed_depth_mm[1] = 700;  // 150 and 142 mm off
+    CHECK(attribute(peaks, converging(), hint).status == Attribution::Ambiguous);
 }
 
 namespace {
@@ -322,20 +332,60 @@ TEST_CASE("converging mounting: a raised surface never encloses its own seabed (
     CHECK(a.regions[1].pipe_peak_row == 651);
 }
 
-TEST_CASE("converging mounting: stripes that cross in the image are never split by rows", "[stripe][eq4]") {
+TEST_CASE("converging mounting: stripes that cross near the crossing fit three readings, none is used", "[stripe][eq4]") {
     // Laser 1's row is 860 - 231545 / z, laser 2's 163 + 231545 / z: the sheets cross at 664 mm.
     // Seabed behind the crossing at 720 mm (laser 2 at row 485, laser 1 at 538), a pipe in front
     // of it with its top at 640 mm (laser 1 at 498, laser 2 at 525): the rows interleave, laser 2,
-    // 1, 2, 1. Split by rows, the same peaks read as a seabed at 617 mm under a pipe 23 mm high,
-    // with each seabed on the other laser's sheet. Neither reading may be used, with or without
-    // a hint: 720 and 617 mm lie closer than two hint tolerances.
+    // 1, 2, 1. Split by rows, the same peaks read as a seabed at 640 mm (rows 498 / 525) under a
+    // pipe 23 mm high (485 / 538), each on the other laser's sheet; and the pipe peaks alone,
+    // swapped, as a pipe 28 mm high (691 mm) on the true seabed. No hint tells the last one from
+    // the true one: nothing is used, with or without a hint.
     const std::vector<ScenePeak> scene{{485, 0, 499, 800, 1279}, {498, 500, 799}, {525, 500, 799}, {538, 0, 499, 800, 1279}};
     const auto a = attribute_scene(scene);
     CHECK(a.status == Attribution::Ambiguous);
     CHECK_FALSE(a.regions[0].found);
     CHECK_FALSE(a.regions[1].found);
     CHECK(attribute_scene(scene, hint_at(720)).status == Attribution::Ambiguous);
-    CHECK(attribute_scene(scene, hint_at(617)).status == Attribution::Ambiguous);
+    CHECK(attribute_scene(scene, hint_at(640)).status == Attribution::Ambiguous);
+}
+
+TEST_CASE("converging mounting: stripes that cross in the image get two bands of rows each", "[stripe][eq4]") {
+    // Seabed at 700 mm behind the crossing (laser 2 at row 494, laser 1 at 529), a free span's top
+    // at 480 mm in front of it (laser 1 at 378, laser 2 at 645): in row order laser 1, 2, 1, 2.
+    // Split by rows, the peaks read as a seabed at 633 mm, each seabed on the other laser's sheet.
+    const std::vector<ScenePeak> scene{{378, 500, 799}, {494, 0, 499, 800, 1279}, {529, 0, 499, 800, 1279}, {645, 500, 799}};
+    CHECK(attribute_scene(scene).status == Attribution::Ambiguous);
+    // The hint at 700 mm (tolerance 62 mm; the other reading is 67 mm off) takes the crossing
+    // reading: each laser's region is two bands, split halfway between neighbouring peaks.
+    const auto crossing = attribute_scene(scene, hint_at(700));
+    REQUIRE(crossing.status == Attribution::ResolvedByHint);
+    const StripeRegion& l1 = crossing.regions[0];
+    const StripeRegion& l2 = crossing.regions[1];
+    REQUIRE(l1.band_count == 2);
+    REQUIRE(l2.band_count == 2);
+    CHECK(l1.seabed_peak_row == 529);
+    CHECK(l1.pipe_peak_row == 378);
+    CHECK(l2.seabed_peak_row == 494);
+    CHECK(l2.pipe_peak_row == 645);
+    CHECK(l1.bands[0].top == 338);
+    CHECK(l1.bands[0].bottom == 436);
+    CHECK(l2.bands[0].top == 437);
+    CHECK(l2.bands[0].bottom == 511);
+    CHECK(l1.bands[1].top == 512);
+    CHECK(l1.bands[1].bottom == 587);
+    CHECK(l2.bands[1].top == 588);
+    CHECK(l2.bands[1].bottom == 685);
+    CHECK(l1.rows.top == 338);
+    CHECK(l1.rows.bottom == 587);
+    // At 633 mm the hint takes the reading split by rows: one band each.
+    const auto split = attribute_scene(scene, hint_at(633));
+    REQUIRE(split.status == Attribution::ResolvedByHint);
+    CHECK(split.regions[0].band_count == 1);
+    CHECK(split.regions[1].band_count == 1);
+    CHECK(split.regions[0].seabed_peak_row == 494);
+    CHECK(split.regions[0].pipe_peak_row == 378);
+    // Between the two (a hint nearer one by less than a tolerance): undecided.
+    CHECK(attribute_scene(scene, hint_at(667)).status == Attribution::Ambiguous);
 }
 
 TEST_CASE("converging mounting: a seabed at the sheets' crossing is both lasers' stripe, not attributed", "[stripe][eq4]") {

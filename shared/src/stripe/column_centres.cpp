@@ -20,10 +20,11 @@ struct Gravity {
 }  // namespace
 
 void column_centres(const image::ImageView& image, RowRange region, const RunComponents& components,
-                    const CentreSettings& settings, ColumnScratch& scratch, ColumnCentres& centres) {
+                    const CentreSettings& settings, ColumnScratch& scratch, ColumnCentres& centres, bool merge) {
     const std::uint16_t width = image.width;
     for (std::uint16_t u = 0; u < width; ++u) {
         scratch.best_key[u] = 0;
+        if (merge) continue;
         centres.state[u] = ColumnState::Empty;
         centres.v_q8[u] = 0;
         centres.peak[u] = 0;
@@ -49,6 +50,10 @@ void column_centres(const image::ImageView& image, RowRange region, const RunCom
     const std::uint32_t stride = image.stride;
     for (std::uint16_t u = 0; u < width; ++u) {
         if (scratch.best_key[u] == 0) {
+            continue;
+        }
+        if (merge && centres.state[u] != ColumnState::Empty) {
+            centres.state[u] = ColumnState::Thick;  // a cross-section in both bands
             continue;
         }
         const std::uint16_t peak_row = scratch.best_row[u];

@@ -75,8 +75,15 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
     // pipe's top read as the seabed of a mirror reading, or a converging sensor's stripes that cross
     // in the image (a pipe in front of the sheets' crossing on a seabed behind it), split by rows.
     // A pipe segment shaped like a trough is the other laser's pipe on this laser's sheet.
+    // Where the stripes cross in the image, the bands of rows part the lasers only on the seabed and
+    // on a free span's top: a pipe whose flank runs on towards its seabed (a resting pipe) crosses
+    // the other laser's band, and its segment runs out of its own band. Only a pipe seen whole in
+    // both lasers' bands is taken.
+    const bool banded = attribution.regions[0].band_count > 1 || attribution.regions[1].band_count > 1;
+    const bool bands_hold = !banded || (result_.stripes[0].status == StripeStatus::PipeFound &&
+                                        result_.stripes[1].status == StripeStatus::PipeFound);
     if ((result_.attribution == Attribution::ResolvedByHint || result_.attribution == Attribution::Unique) &&
-        (columns_behind >= settings_.min_pipe_columns || trough)) {
+        (columns_behind >= settings_.min_pipe_columns || trough || !bands_hold)) {
         result_.attribution = Attribution::Ambiguous;
         result_.stripes[0] = StripeProfile{};
         result_.stripes[1] = StripeProfile{};
@@ -112,28 +119,38 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
     profile.region_bottom = region.rows.bottom;
     profile.seabed_peak_depth_mm = region.seabed_depth_mm > 0 ? region.seabed_depth_mm : 0;
 
-    histogram_of_rows(frame, region.rows, histogram_, settings_.otsu_row_step);
+    profile.region_bands = region.band_count;
+    if (region.band_count == 2) {
+        profile.band_gap_top = static_cast<std::uint16_t>(region.bands[0].bottom + 1);
+        profile.band_gap_bottom = static_cast<std::uint16_t>(region.bands[1].top - 1);
+    }
+    // Otsu over all the region's bands (they share no rows: counts stay < 2^21).
+    for (std::uint8_t b = 0; b < region.band_count; ++b) {
+        histogram_of_rows(frame, region.bands[b], histogram_, settings_.otsu_row_step, b > 0);
+    }
     const OtsuResult otsu = otsu_threshold(histogram_);
     profile.threshold = otsu.threshold;
     profile.background = otsu.background_mean;
     if (!otsu.separable || otsu.foreground_mean - otsu.background_mean < settings_.min_contrast) {
         return;  // no stripe in this region, only noise
     }
-    // Hysteresis low threshold: (threshold - background) <= 255, times <= 256: < 2^16.
-    const auto low = static_cast<std::uint8_t>(
-        otsu.background_mean +
-        ((otsu.threshold - otsu.background_mean) * settings_.low_threshold_q8 + 128) / 256);
-    if (!components_.label(frame, region.rows, RunThresholds{low, otsu.threshold})) {
-        profile.status = StripeStatus::TooFragmented;
-        return;
-    }
-    components_.filter_by_area(settings_.min_blob_area);
-    profile.blobs_kept = components_.components_kept();
-    profile.blobs_removed = static_cast<std::uint16_t>(components_.components() - components_.components_kept());
-
+    const RunThresholds thresholds = hysteresis_thresholds(otsu, settings_.low_threshold_q8, settings_.min_contrast);
+    const std::uint8_t low = thresholds.low;
     const CentreSettings centre_settings{low, otsu.background_mean, settings_.max_stripe_thickness,
                                          settings_.centre_fringe};
-    column_centres(frame, region.rows, components_, centre_settings, scratch_, centres_);
+    // Each band's blobs and centres; a column with a cross-section in two bands has none.
+    for (std::uint8_t b = 0; b < region.band_count; ++b) {
+        if (!components_.label(frame, region.bands[b], thresholds)) {
+            profile.status = StripeStatus::TooFragmented;
+            return;
+        }
+        components_.filter_by_area(settings_.min_blob_area);
+        // Components per band < 2^13 (the run table), two bands: no overflow.
+        profile.blobs_kept = static_cast<std::uint16_t>(profile.blobs_kept + components_.components_kept());
+        profile.blobs_removed = static_cast<std::uint16_t>(profile.blobs_removed + components_.components() -
+                                                           components_.components_kept());
+        column_centres(frame, region.bands[b], components_, centre_settings, scratch_, centres_, b > 0);
+    }
 
     const PieceSettings piece_settings{settings_.piece_jump,       settings_.max_column_gap,
                                        settings_.min_pipe_columns, settings_.seabed_tolerance_mm,
@@ -149,7 +166,12 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
         end_settings.min_depth_mm = settings_.min_depth_mm;
         end_settings.max_depth_mm = settings_.max_depth_mm;
         PipeEnds ends;
-        extend_pipe_ends(frame, region.rows, sheet, end_settings, pipe_search_, centres_, profile.column_class, ends);
+        // The walk stays in the band of the segment's first column (the other band's rows are the
+        // other laser's stripe's).
+        RowRange walk_rows = region.bands[0];
+        const std::int32_t segment_row = centres_.v_q8[pipe_search_.segment.first_column] >> 8;
+        if (region.band_count == 2 && segment_row >= region.bands[1].top) walk_rows = region.bands[1];
+        extend_pipe_ends(frame, walk_rows, sheet, end_settings, pipe_search_, centres_, profile.column_class, ends);
         profile.pipe_end_added = ends.added;
         profile.pipe_end_stop = ends.stop;
         // The boundary points keep the silhouette columns' rows; the profile drops those centres.

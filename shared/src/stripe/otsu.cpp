@@ -42,7 +42,7 @@ std::uint8_t rounded_mean(std::uint64_t sum, std::uint64_t count) {
 
 }  // namespace
 
-void histogram_of_rows(const image::ImageView& image, RowRange rows, Histogram& histogram, std::uint8_t row_step) {
+void histogram_of_rows(const image::ImageView& image, RowRange rows, Histogram& histogram, std::uint8_t row_step, bool accumulate) {
     // Four interleaved partial histograms: a region is mostly a few background gray values, and
     // with one table each increment waits for the previous store to the same bin (a store-to-load
     // stall on the host). Partial counts < 2^21 each; the merged ones too.
@@ -70,7 +70,7 @@ void histogram_of_rows(const image::ImageView& image, RowRange rows, Histogram& 
         }
     }
     for (std::size_t g = 0; g < 256; ++g) {
-        histogram[g] = partial[g] + partial[256 + g] + partial[512 + g] + partial[768 + g];
+        histogram[g] = (accumulate ? histogram[g] : 0U) + partial[g] + partial[256 + g] + partial[512 + g] + partial[768 + g];
     }
 }
 
@@ -116,6 +116,15 @@ OtsuResult otsu_threshold(const Histogram& histogram) {
         result.foreground_mean = rounded_mean(total_sum - best_sum0, total - best_w0);
     }
     return result;
+}
+
+RunThresholds hysteresis_thresholds(const OtsuResult& otsu, std::uint16_t low_threshold_q8, std::uint8_t min_contrast) {
+    // (threshold - background) <= 255, times <= 256: < 2^16. background + 2 x 255 < 2^10.
+    const unsigned low = otsu.background_mean + ((unsigned{otsu.threshold} - otsu.background_mean) * low_threshold_q8 + 128U) / 256U;
+    const unsigned cap = otsu.background_mean + 2U * min_contrast;
+    const unsigned capped = otsu.threshold < cap ? otsu.threshold : cap;
+    // low <= threshold (q8 <= 256): both fit a byte.
+    return RunThresholds{static_cast<std::uint8_t>(low), static_cast<std::uint8_t>(capped > low ? capped : low)};
 }
 
 }  // namespace slv::stripe

@@ -57,6 +57,9 @@ SettingsCheck validate(const ExtractionSettings& s) {
     if (!in_range(s.hint_tolerance_mm, 1, 1000)) {
         return refuse("hint_tolerance_mm", "must be 1..1000 mm");
     }
+    if (!in_range(s.hint_tolerance_permille, 0, 500)) {
+        return refuse("hint_tolerance_permille", "must be 0..500 (per mille of the hinted depth)");
+    }
     if (!in_range(s.min_contrast, 1, 255)) {
         return refuse("min_contrast", "must be 1..255 DN");
     }

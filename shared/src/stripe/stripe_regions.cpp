@@ -61,6 +61,26 @@ bool rows_separate(const std::array<std::int8_t, kMaxRowPeaks>& owner, std::uint
     return last[0] < 0 || last[1] < 0 || last[0] < first[1] || last[1] < first[0];
 }
 
+// Number of runs of consecutive peaks (in row order, skipping peaks of no laser) that each laser's
+// peaks fall into: 1 each where the rows separate the lasers.
+void row_runs(const std::array<std::int8_t, kMaxRowPeaks>& owner, std::uint8_t count, int runs[2]) {
+    runs[0] = runs[1] = 0;
+    std::int8_t previous = kNone;
+    for (std::uint8_t p = 0; p < count; ++p) {
+        const std::int8_t laser = owner[p];
+        if (laser == kNone || laser == kBoth) continue;
+        if (laser != previous) ++runs[laser];
+        previous = laser;
+    }
+}
+
+// True if each laser's peaks fall into at most kMaxRegionBands runs: its region can be that many bands.
+bool bands_separate(const std::array<std::int8_t, kMaxRowPeaks>& owner, std::uint8_t count) {
+    int runs[2];
+    row_runs(owner, count, runs);
+    return runs[0] <= kMaxRegionBands && runs[1] <= kMaxRegionBands;
+}
+
 // True if no laser has two peaks on the same columns (its sheet meets the scene once a column).
 bool footprints_distinct(const std::array<std::int8_t, kMaxRowPeaks>& owner, std::uint8_t count, const PeakFootprints& footprints) {
     for (std::uint8_t p = 0; p < count; ++p) {
@@ -189,7 +209,7 @@ Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uin
         }
     }
     h.valid = true;
-    h.inseparable = a == b || crossing_way || !rows_separate(h.laser_of_peak, count);
+    h.inseparable = a == b || crossing_way || !bands_separate(h.laser_of_peak, count);
     // A peak left to neither laser where both sheets put it at the same depth: both lasers' stripes
     // meet in its rows (a surface at the crossing), and whichever region holds them mixes the two.
     for (std::uint8_t p = 0; p < count && !h.inseparable; ++p) {
@@ -222,21 +242,56 @@ std::int32_t hint_deviation(const Hypothesis& h, const PeakDepths& d, const Dept
     return worst;
 }
 
+// The hint's tolerance: hint_tolerance_mm plus hint_tolerance_permille of the hinted depth (the
+// deeper lasers' hint); 0 without a hint. Depth <= 2^16 mm, times <= 500: < 2^25.
+std::int32_t hint_tolerance_mm(const DepthHint& hint, const ExtractionSettings& s) {
+    const std::int32_t depth = hint.seabed_depth_mm[0] > hint.seabed_depth_mm[1] ? hint.seabed_depth_mm[0] : hint.seabed_depth_mm[1];
+    if (depth <= 0) return 0;
+    const std::int32_t clamped = depth > 65535 ? 65535 : depth;
+    return std::int32_t{s.hint_tolerance_mm} + (clamped * std::int32_t{s.hint_tolerance_permille} + 500) / 1000;
+}
+
 void build_regions(const Hypothesis& h, const RowPeak* peaks, std::uint8_t count, const PeakDepths& d,
                    const ExtractionSettings& s, PeakAttribution& out) {
-    int first[2] = {-1, -1}, last[2] = {-1, -1};
     for (std::uint8_t p = 0; p < count; ++p) {
-        const std::int8_t laser = h.laser_of_peak[p];
-        out.laser_of_peak[p] = laser;
-        if (laser == kNone) {
-            ++out.unattributed_peaks;
-            continue;
-        }
-        if (first[laser] < 0) first[laser] = p;
-        last[laser] = p;
+        out.laser_of_peak[p] = h.laser_of_peak[p];
+        if (h.laser_of_peak[p] == kNone) ++out.unattributed_peaks;
     }
     out.contested_peaks = h.contested;
     out.unattributed_peaks = static_cast<std::uint8_t>(out.unattributed_peaks - h.contested);
+    // The runs of consecutive peaks of one laser, in row order: one band of rows each.
+    struct Run {
+        std::int8_t laser;
+        std::uint8_t first, last;  // peaks
+        int top, bottom;           // rows
+    };
+    Run runs[kMaxRowPeaks];
+    int run_count = 0;
+    for (std::uint8_t p = 0; p < count; ++p) {
+        const std::int8_t laser = h.laser_of_peak[p];
+        if (laser == kNone || laser == kBoth) continue;
+        if (run_count > 0 && runs[run_count - 1].laser == laser) {
+            runs[run_count - 1].last = p;
+        } else {
+            runs[run_count++] = Run{laser, p, p, 0, 0};
+        }
+    }
+    for (int i = 0; i < run_count; ++i) {
+        const int top = int{peaks[runs[i].first].row} - s.region_half_width;
+        const int bottom = int{peaks[runs[i].last].row} + s.region_half_width;
+        runs[i].top = top < 0 ? 0 : top;
+        runs[i].bottom = bottom > s.image_height - 1 ? s.image_height - 1 : bottom;
+    }
+    // Bands must not share rows: split an overlap halfway between the two lasers' nearest peaks.
+    // Where the stripes cross (more than two runs), the rows between two bands are split the same
+    // way: a pipe's flank runs from its top towards its seabed, past the other laser's stripe.
+    const bool crossing = run_count > 2;
+    for (int i = 0; i + 1 < run_count; ++i) {
+        if (runs[i].bottom < runs[i + 1].top && !crossing) continue;
+        const int middle = (int{peaks[runs[i].last].row} + int{peaks[runs[i + 1].first].row}) / 2;
+        runs[i].bottom = middle;
+        runs[i + 1].top = middle + 1;
+    }
     for (int laser = 0; laser < 2; ++laser) {
         if (h.seabed[laser] == kNone) continue;
         StripeRegion& r = out.regions[static_cast<std::size_t>(laser)];
@@ -251,25 +306,11 @@ void build_regions(const Hypothesis& h, const RowPeak* peaks, std::uint8_t count
             r.has_pipe_peak = true;
             r.pipe_peak_row = peaks[p].row;
         }
-        const int top = int{peaks[first[laser]].row} - s.region_half_width;
-        const int bottom = int{peaks[last[laser]].row} + s.region_half_width;
-        r.rows.top = static_cast<std::uint16_t>(top < 0 ? 0 : top);
-        r.rows.bottom = static_cast<std::uint16_t>(bottom > s.image_height - 1 ? s.image_height - 1 : bottom);
-    }
-    // Regions must not share rows: split an overlap halfway between the two lasers' nearest peaks.
-    StripeRegion& r0 = out.regions[0];
-    StripeRegion& r1 = out.regions[1];
-    if (r0.found && r1.found) {
-        const bool zero_above = last[0] < first[1];
-        StripeRegion& up = zero_above ? r0 : r1;
-        StripeRegion& down = zero_above ? r1 : r0;
-        if (up.rows.bottom >= down.rows.top) {
-            const int upper_last = peaks[last[zero_above ? 0 : 1]].row;
-            const int lower_first = peaks[first[zero_above ? 1 : 0]].row;
-            const auto middle = static_cast<std::uint16_t>((upper_last + lower_first) / 2);
-            up.rows.bottom = middle;
-            down.rows.top = static_cast<std::uint16_t>(middle + 1);
+        for (int i = 0; i < run_count; ++i) {
+            if (runs[i].laser != laser || r.band_count == kMaxRegionBands) continue;  // bands_separate: <= 2
+            r.bands[r.band_count++] = RowRange{static_cast<std::uint16_t>(runs[i].top), static_cast<std::uint16_t>(runs[i].bottom)};
         }
+        r.rows = RowRange{r.bands[0].top, r.bands[r.band_count - 1].bottom};
     }
 }
 
@@ -327,15 +368,17 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
         build_regions(hypotheses[best], peaks, count, d, settings, out);
         return out;
     }
-    // The hint decides for the contender nearest to it, if that one lies within its tolerance and
-    // every conflicting contender lies at least two tolerances farther: near the sheets' crossing a
-    // converging sensor's mirror reading is only a few centimetres from the true one, closer than
-    // the DVL can tell them apart.
+    // The hint decides for the contender nearest to it if that one lies within the hint's tolerance
+    // and every conflicting contender at least one tolerance farther. Choosing wrongly then needs a
+    // hint error of more than a tolerance towards the wrong reading: the wrong reading lies at
+    // least a tolerance farther than the chosen one, so the true one, which the error moved away
+    // from, is at least half the separation plus half a tolerance off.
+    const std::int32_t tolerance = hint_tolerance_mm(hint, settings);
     int chosen = -1;
     std::int32_t chosen_dev = 0;
     for (int i = 0; i < n; ++i) {
         const std::int32_t dev = hint_deviation(hypotheses[i], d, hint);
-        if (!contender(i) || dev < 0 || dev > settings.hint_tolerance_mm) continue;
+        if (!contender(i) || dev < 0 || dev > tolerance) continue;
         if (chosen < 0 || dev < chosen_dev || (dev == chosen_dev && hypotheses[i].score > hypotheses[chosen].score)) {
             chosen = i;
             chosen_dev = dev;
@@ -345,7 +388,7 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
     for (int i = 0; i < n && decided; ++i) {
         if (i == chosen || !contender(i) || !conflict(hypotheses[i], hypotheses[chosen], count)) continue;
         const std::int32_t dev = hint_deviation(hypotheses[i], d, hint);
-        decided = dev >= 0 && dev >= chosen_dev + 2 * std::int32_t{settings.hint_tolerance_mm};
+        decided = dev >= 0 && dev >= chosen_dev + tolerance;
     }
     if (!decided || hypotheses[chosen].inseparable) {
         out.status = Attribution::Ambiguous;

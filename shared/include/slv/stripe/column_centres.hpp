@@ -42,7 +42,11 @@ struct ColumnScratch {
 //   v_c = sum(v * w) / sum(w),  w = max(gray - background, 0),
 // over the run widened by `fringe` rows on each side (within the region). Subtracting the
 // background keeps the weights of the faint flanks, which a plain threshold cut would bias.
+//
+// With `merge`, the centres already in `centres` (another band of the same laser's region) are
+// kept, and a column with a cross-section in both bands becomes Thick: one laser's sheet meets the
+// scene once a column, so two cross-sections there mix in another laser's light.
 void column_centres(const image::ImageView& image, RowRange region, const RunComponents& components,
-                    const CentreSettings& settings, ColumnScratch& scratch, ColumnCentres& centres);
+                    const CentreSettings& settings, ColumnScratch& scratch, ColumnCentres& centres, bool merge = false);
 
 }  // namespace slv::stripe

@@ -8,14 +8,17 @@
 
 #include "slv/image/image_view.hpp"
 #include "slv/stripe/row_peaks.hpp"
+#include "slv/stripe/run_components.hpp"
 
 namespace slv::stripe {
 
 using Histogram = std::array<std::uint32_t, 256>;
 
-// Histogram of every `row_step`-th row of [rows.top, rows.bottom], from rows.top. Counts <= 1280 x
-// 1024 < 2^21.
-void histogram_of_rows(const image::ImageView& image, RowRange rows, Histogram& histogram, std::uint8_t row_step = 1);
+// Histogram of every `row_step`-th row of [rows.top, rows.bottom], from rows.top; with `accumulate`
+// added to the counts already there (rows of several bands). Counts <= 1280 x 1024 < 2^21 as long
+// as the bands do not share rows.
+void histogram_of_rows(const image::ImageView& image, RowRange rows, Histogram& histogram, std::uint8_t row_step = 1,
+                       bool accumulate = false);
 
 struct OtsuResult {
     std::uint8_t threshold = 0;        // foreground is gray > threshold
@@ -25,5 +28,13 @@ struct OtsuResult {
 };
 
 [[nodiscard]] OtsuResult otsu_threshold(const Histogram& histogram);
+
+// The hysteresis' two thresholds from Otsu's result. Low: a fraction low_threshold_q8 / 256 of the
+// way from the background mean up to Otsu's threshold. Seed (a kept component's brightest pixel must
+// exceed it): Otsu's threshold, but no higher than two contrasts above the background and not below
+// low. Where a raised pipe's stripe is bright and the far seabed's dim, Otsu's threshold parts the
+// two stripes and the seabed would seed no component.
+[[nodiscard]] RunThresholds hysteresis_thresholds(const OtsuResult& otsu, std::uint16_t low_threshold_q8,
+                                                  std::uint8_t min_contrast);
 
 }  // namespace slv::stripe

@@ -76,6 +76,11 @@ struct StripeProfile {
     std::uint16_t seabed_peak_row = 0;   // row of the stripe's seabed segment
     std::uint16_t region_top = 0;        // rows searched for this stripe (inclusive)
     std::uint16_t region_bottom = 0;
+    // 2 where the other laser's stripe crosses this one's in the image: the rows band_gap_top..
+    // band_gap_bottom inside the region are the other laser's and not searched.
+    std::uint8_t region_bands = 0;
+    std::uint16_t band_gap_top = 0;
+    std::uint16_t band_gap_bottom = 0;
     std::uint8_t threshold = 0;          // Otsu's threshold: stripe pixels are > threshold
     std::uint8_t background = 0;         // mean gray value of the pixels <= threshold
     std::uint16_t blobs_kept = 0;

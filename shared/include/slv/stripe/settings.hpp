@@ -37,11 +37,16 @@ struct ExtractionSettings {
     // A second attribution of the row peaks to the lasers that explains at least this fraction of
     // what the best one explains makes the frame ambiguous (Q0.8, 1..256; 256: only exact ties).
     std::uint16_t ambiguity_ratio_q8 = 224;
-    // How far the seabed may be from a depth hint (the DVL's, or the previous frame's seabed) for
-    // the hint to decide an ambiguous attribution (every conflicting reading must lie two of these
-    // farther), mm 1..1000; and for how many frames the
-    // previous frame's seabed stays a hint (0: never).
-    std::uint16_t hint_tolerance_mm = 60;
+    // The error a depth hint (the DVL's altitude, or the previous frame's seabed) may have: its
+    // tolerance is hint_tolerance_mm plus hint_tolerance_permille of the hinted depth. The hint
+    // decides an ambiguous attribution for the reading nearest to it if that one lies within the
+    // tolerance and every conflicting reading at least one tolerance farther: a wrong choice then
+    // needs an error above the tolerance. The defaults, 20 mm + 6 % (56 mm at 600 mm, 92 mm at
+    // 1200 mm), are 3.5 sigma of a DVL whose altitude errs by 2 % of range and 10 mm (1 sigma each).
+    // mm 1..1000, per mille 0..500; and for how many frames the previous frame's seabed stays a
+    // hint (0: never).
+    std::uint16_t hint_tolerance_mm = 20;
+    std::uint16_t hint_tolerance_permille = 60;
     std::uint8_t hint_max_age_frames = 10;
 
     // Segmentation inside a stripe region.

@@ -22,7 +22,14 @@ struct StripeRegion {
     std::uint16_t seabed_peak_row = 0;
     std::int32_t seabed_depth_mm = -1;  // depth of the seabed peak on this laser's sheet
     RowRange rows{};                    // the peaks' regions [v - h_t, v + h_t], joined
+    // Where the other laser's stripe crosses this one's in the image (a converging sensor's pipe in
+    // front of the sheets' crossing on a seabed behind it), this laser's peaks lie on both sides of
+    // one of the other's: its region is then two bands of rows, and `rows` spans both.
+    std::uint8_t band_count = 0;
+    std::array<RowRange, 2> bands{};
 };
+
+inline constexpr std::uint8_t kMaxRegionBands = 2;
 
 enum class Attribution : std::uint8_t {
     NoPeaks,         // no row peak that either laser's sheet can produce
@@ -50,9 +57,10 @@ struct PeakAttribution {
 // laser's seabed peak's (to neither if both or none could claim it). A hypothesis scores the summed
 // depths of the peaks it explains. Hypotheses that leave out a stripe the image should show (a
 // seabed beyond pair_min_depth_mm with no seabed of the other laser) count only if no other does.
-// Readings rows cannot separate (the lasers' peaks interleave, one peak is both seabeds, a peak
-// either laser could light at one depth) are never used but rival the others: if one wins or ties,
-// the frame is Ambiguous.
+// Readings whose peaks interleave in rows (the stripes cross in the image) give a laser two bands
+// of rows, if no laser's peaks fall into more than two runs. Readings rows cannot separate (more
+// runs, one peak is both seabeds, a peak either laser could light at one depth) are never used but
+// rival the others: if one wins or ties, the frame is Ambiguous.
 [[nodiscard]] PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const PeakFootprints& footprints,
                                               const ExtractionSettings& settings, const SheetGeometry& geometry,
                                               const DepthHint& hint);
