@@ -111,3 +111,43 @@ TEST_CASE("columns without a kept component are empty", "[stripe][centre]") {
     REQUIRE(w->centres.state[6] == ColumnState::Empty);
     REQUIRE(w->centres.state[3] == ColumnState::Valid);
 }
+
+TEST_CASE("merging a second band keeps the first band's centres; a column lit in both has none", "[stripe][centre]") {
+    // Columns 0-5 a stripe on row 5 (band 0..9), columns 4-9 one on row 15 (band 10..19): columns 4
+    // and 5 have a cross-section in both bands, which one sheet cannot give.
+    FramePainter f(10, 20, 10);
+    for (std::uint16_t u = 0; u < 10; ++u) {
+        if (u <= 5) {
+            f.set(u, 4, 80);
+            f.set(u, 5, 150);
+            f.set(u, 6, 80);
+        }
+        if (u >= 4) {
+            f.set(u, 14, 80);
+            f.set(u, 15, 150);
+            f.set(u, 16, 80);
+        }
+    }
+    auto w = std::make_unique<Work>();
+    const CentreSettings s{20, 10, 32, 1};
+    run(f, RowRange{0, 9}, s, *w, 100);
+    REQUIRE(w->components.label(f.view(), RowRange{10, 19}, RunThresholds{20, 100}));
+    w->components.filter_by_area(3);
+    column_centres(f.view(), RowRange{10, 19}, w->components, s, w->scratch, w->centres, true);
+    for (std::uint16_t u = 0; u < 10; ++u) {
+        INFO("column " << u);
+        if (u <= 3) {
+            CHECK(w->centres.state[u] == ColumnState::Valid);
+            CHECK(w->centres.v_q8[u] == 5 * 256);
+        } else if (u <= 5) {
+            CHECK(w->centres.state[u] == ColumnState::Thick);
+        } else {
+            CHECK(w->centres.state[u] == ColumnState::Valid);
+            CHECK(w->centres.v_q8[u] == 15 * 256);
+        }
+    }
+    // Without merging, the second band's centres replace the first's.
+    column_centres(f.view(), RowRange{10, 19}, w->components, s, w->scratch, w->centres);
+    CHECK(w->centres.state[0] == ColumnState::Empty);
+    CHECK(w->centres.state[5] == ColumnState::Valid);
+}

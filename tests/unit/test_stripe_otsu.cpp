@@ -100,3 +100,45 @@ TEST_CASE("histogram_of_rows counts only the rows asked for", "[stripe][otsu]") 
     REQUIRE(h[3] == 3);
     REQUIRE(h[4] == 0);
 }
+
+TEST_CASE("histogram_of_rows adds a second band's rows to the counts when asked", "[stripe][otsu]") {
+    std::array<std::uint8_t, 12> px{1, 1, 1, 2, 2, 2, 3, 3, 3, 4, 4, 4};
+    const slv::image::ImageView view{px.data(), 3, 4, 3};
+    Histogram h{};
+    histogram_of_rows(view, RowRange{0, 0}, h);
+    histogram_of_rows(view, RowRange{3, 3}, h, 1, true);
+    CHECK(h[1] == 3);
+    CHECK(h[2] == 0);
+    CHECK(h[4] == 3);
+    histogram_of_rows(view, RowRange{3, 3}, h);  // without: the counts start again
+    CHECK(h[1] == 0);
+    CHECK(h[4] == 3);
+}
+
+TEST_CASE("hysteresis: the seed threshold is Otsu's, capped at two contrasts above the background", "[stripe][otsu]") {
+    // A clean free-span frame's region: the pipe's stripe bright, the far seabed's at 60-69 DN,
+    // Otsu's threshold 74 over a background of 11. Low: halfway, 11 + 31.5 rounded = 43; seed:
+    // min(74, 11 + 2 x 16) = 43, so the seabed stripe seeds its component.
+    OtsuResult otsu;
+    otsu.threshold = 74;
+    otsu.background_mean = 11;
+    RunThresholds t = hysteresis_thresholds(otsu, 128, 16);
+    CHECK(t.low == 43);
+    CHECK(t.high == 43);
+    // A dim stripe alone: Otsu's threshold below the cap is kept.
+    otsu.threshold = 30;
+    t = hysteresis_thresholds(otsu, 128, 16);
+    CHECK(t.low == 21);
+    CHECK(t.high == 30);
+    // Never below the low threshold (low_threshold_q8 256: low is Otsu's threshold itself).
+    otsu.threshold = 120;
+    t = hysteresis_thresholds(otsu, 256, 16);
+    CHECK(t.low == 120);
+    CHECK(t.high == 120);
+    // The largest values do not wrap.
+    otsu.threshold = 255;
+    otsu.background_mean = 250;
+    t = hysteresis_thresholds(otsu, 128, 255);
+    CHECK(t.low == 253);
+    CHECK(t.high == 255);
+}
