@@ -52,6 +52,7 @@ TEST_CASE("parallel mounting: the first and third peaks are the pipe (paper Fig.
     REQUIRE(r[0].rows.bottom == 710);
     REQUIRE(r[0].seabed_depth_mm == 500);
     REQUIRE(a.unattributed_peaks == 0);
+    CHECK(a.other_readings == 0);  // parallel sheets: no other reading fits
 }
 
 TEST_CASE("a pipe top 300 mm above the seabed stays its laser's pipe", "[stripe][eq4]") {
@@ -256,6 +257,7 @@ TEST_CASE("the hint decides only when the mirror reading lies a tolerance farthe
     const PeakAttribution decided = attribute(peaks, converging(), hint);
     CHECK(decided.status == Attribution::ResolvedByHint);
     CHECK(decided.regions[0].seabed_peak_row == 438);
+    CHECK(decided.other_readings >= 1);  // the mirror reading the hint ruled out
     ExtractionSettings s = converging().settings();
     s.region_half_width = 40;
     s.hint_tolerance_mm = 160;  // 196 mm at 600 mm: 242 is less than 50 + 196 mm, undecided

@@ -83,7 +83,7 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
     const bool bands_hold = !banded || (result_.stripes[0].status == StripeStatus::PipeFound &&
                                         result_.stripes[1].status == StripeStatus::PipeFound);
     if ((result_.attribution == Attribution::ResolvedByHint || result_.attribution == Attribution::Unique) &&
-        (columns_behind >= settings_.min_pipe_columns || trough || !bands_hold)) {
+        ((columns_behind >= settings_.min_pipe_columns && attribution.other_readings > 0) || trough || !bands_hold)) {
         result_.attribution = Attribution::Ambiguous;
         result_.stripes[0] = StripeProfile{};
         result_.stripes[1] = StripeProfile{};

@@ -363,7 +363,15 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
     for (int i = 0; i < n; ++i) {
         rival = rival || (i != best && contender(i) && conflict(hypotheses[i], hypotheses[best], count));
     }
+    const auto count_others = [&](int chosen) {
+        std::uint8_t others = 0;
+        for (int i = 0; i < n; ++i) {
+            if (i != chosen && eligible(i) && conflict(hypotheses[i], hypotheses[chosen], count)) ++others;
+        }
+        return others;
+    };
     if (!rival && !hypotheses[best].inseparable) {
+        out.other_readings = count_others(best);
         out.status = Attribution::Unique;
         build_regions(hypotheses[best], peaks, count, d, settings, out);
         return out;
@@ -395,6 +403,7 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
         out.unattributed_peaks = count;
         return out;
     }
+    out.other_readings = count_others(chosen);
     out.status = Attribution::ResolvedByHint;
     build_regions(hypotheses[chosen], peaks, count, d, settings, out);
     return out;
