@@ -338,6 +338,8 @@ TEST_CASE("envelope: the records do not depend on the threading, the cases come 
 // stripes on one row, and a surface near it can be either laser's. Before a6a5f3e such frames put
 // thousands of centres on the wrong sheet (docs/accuracy.md), and at a6a5f3e one of these 18 still
 // did with the hint (a pipe read as a trough on the other sheet): now such frames are refused.
+// Since 55ce597 stripes that cross in the image are read in two bands of rows per laser where the
+// hint decides for that reading, and these frames hold that to no wrong sheet as well.
 TEST_CASE("envelope: converging sheets around their crossing never put a centre on the wrong sheet",
           "[sim][envelope-safety]") {
     std::vector<Sweep> sweeps;
