@@ -27,7 +27,6 @@ struct StageState {
     std::array<StripeRegion, 2> regions{};
     std::array<Histogram, 2> histograms{};
     std::array<OtsuResult, 2> otsu{};
-    std::array<std::uint8_t, 2> low{};
     std::array<RunThresholds, 2> thresholds{};
     std::array<RunComponents, 2> components{};
     ColumnScratch scratch{};
@@ -67,7 +66,6 @@ void stage_otsu(StageState& s) {
     for (std::size_t k = 0; k < 2; ++k) {
         s.otsu[k] = otsu_threshold(s.histograms[k]);
         s.thresholds[k] = hysteresis_thresholds(s.otsu[k], s.settings.low_threshold_q8, s.settings.min_contrast);
-        s.low[k] = s.thresholds[k].low;
     }
 }
 
@@ -80,7 +78,7 @@ void stage_label(StageState& s) {
 
 void stage_column_centres(StageState& s) {
     for (std::size_t k = 0; k < 2; ++k) {
-        const CentreSettings centre{s.low[k], s.otsu[k].background_mean, s.settings.max_stripe_thickness,
+        const CentreSettings centre{s.thresholds[k].low, s.otsu[k].background_mean, s.settings.max_stripe_thickness,
                                     s.settings.centre_fringe};
         column_centres(s.view, s.regions[k].rows, s.components[k], centre, s.scratch, s.centres[k]);
     }

@@ -135,8 +135,7 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
         return;  // no stripe in this region, only noise
     }
     const RunThresholds thresholds = hysteresis_thresholds(otsu, settings_.low_threshold_q8, settings_.min_contrast);
-    const std::uint8_t low = thresholds.low;
-    const CentreSettings centre_settings{low, otsu.background_mean, settings_.max_stripe_thickness,
+    const CentreSettings centre_settings{thresholds.low, otsu.background_mean, settings_.max_stripe_thickness,
                                          settings_.centre_fringe};
     // Each band's blobs and centres; a column with a cross-section in two bands has none.
     for (std::uint8_t b = 0; b < region.band_count; ++b) {

@@ -48,19 +48,6 @@ struct Hypothesis {
 
 std::int32_t distance(std::int32_t a, std::int32_t b) { return a > b ? a - b : b - a; }
 
-// True if the two lasers' peaks occupy separate row intervals (peaks are sorted by row): else
-// their regions could not be split.
-bool rows_separate(const std::array<std::int8_t, kMaxRowPeaks>& owner, std::uint8_t count) {
-    int first[2] = {count, count}, last[2] = {-1, -1};
-    for (std::uint8_t p = 0; p < count; ++p) {
-        const std::int8_t laser = owner[p];
-        if (laser == kNone || laser == kBoth) continue;
-        first[laser] = p < first[laser] ? p : first[laser];
-        last[laser] = p;
-    }
-    return last[0] < 0 || last[1] < 0 || last[0] < first[1] || last[1] < first[0];
-}
-
 // Number of runs of consecutive peaks (in row order, skipping peaks of no laser) that each laser's
 // peaks fall into: 1 each where the rows separate the lasers.
 void row_runs(const std::array<std::int8_t, kMaxRowPeaks>& owner, std::uint8_t count, int runs[2]) {
@@ -74,11 +61,12 @@ void row_runs(const std::array<std::int8_t, kMaxRowPeaks>& owner, std::uint8_t c
     }
 }
 
-// True if each laser's peaks fall into at most kMaxRegionBands runs: its region can be that many bands.
-bool bands_separate(const std::array<std::int8_t, kMaxRowPeaks>& owner, std::uint8_t count) {
+// True if each laser's peaks fall into at most max_runs runs: 1, the lasers' peaks occupy separate
+// row intervals (peaks are sorted by row); kMaxRegionBands, each laser's region can be its bands.
+bool runs_at_most(const std::array<std::int8_t, kMaxRowPeaks>& owner, std::uint8_t count, int max_runs) {
     int runs[2];
     row_runs(owner, count, runs);
-    return runs[0] <= kMaxRegionBands && runs[1] <= kMaxRegionBands;
+    return runs[0] <= max_runs && runs[1] <= max_runs;
 }
 
 // True if no laser has two peaks on the same columns (its sheet meets the scene once a column).
@@ -180,7 +168,7 @@ Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uin
         std::array<std::int8_t, kMaxRowPeaks> owner = h.laser_of_peak;
         for (int i = 0; i < open_count; ++i) owner[open[i]] = static_cast<std::int8_t>((mask >> i) & 1);
         if (!footprints_distinct(owner, count, footprints)) continue;
-        if (!rows_separate(owner, count)) {
+        if (!runs_at_most(owner, count, 1)) {
             interleaved |= 1U << mask;
             continue;
         }
@@ -209,7 +197,7 @@ Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uin
         }
     }
     h.valid = true;
-    h.inseparable = a == b || crossing_way || !bands_separate(h.laser_of_peak, count);
+    h.inseparable = a == b || crossing_way || !runs_at_most(h.laser_of_peak, count, kMaxRegionBands);
     // A peak left to neither laser where both sheets put it at the same depth: both lasers' stripes
     // meet in its rows (a surface at the crossing), and whichever region holds them mixes the two.
     for (std::uint8_t p = 0; p < count && !h.inseparable; ++p) {
@@ -242,9 +230,9 @@ std::int32_t hint_deviation(const Hypothesis& h, const PeakDepths& d, const Dept
     return worst;
 }
 
-// The hint's tolerance: hint_tolerance_mm plus hint_tolerance_permille of the hinted depth (the
-// deeper lasers' hint); 0 without a hint. Depth <= 2^16 mm, times <= 500: < 2^25.
-std::int32_t hint_tolerance_mm(const DepthHint& hint, const ExtractionSettings& s) {
+// The hint's tolerance, mm: hint_tolerance_mm plus hint_tolerance_permille of the hinted depth (the
+// deeper of the two lasers' hints); 0 without a hint. Depth <= 2^16 mm, times <= 500: < 2^25.
+std::int32_t hint_tolerance(const DepthHint& hint, const ExtractionSettings& s) {
     const std::int32_t depth = hint.seabed_depth_mm[0] > hint.seabed_depth_mm[1] ? hint.seabed_depth_mm[0] : hint.seabed_depth_mm[1];
     if (depth <= 0) return 0;
     const std::int32_t clamped = depth > 65535 ? 65535 : depth;
@@ -307,7 +295,7 @@ void build_regions(const Hypothesis& h, const RowPeak* peaks, std::uint8_t count
             r.pipe_peak_row = peaks[p].row;
         }
         for (int i = 0; i < run_count; ++i) {
-            if (runs[i].laser != laser || r.band_count == kMaxRegionBands) continue;  // bands_separate: <= 2
+            if (runs[i].laser != laser || r.band_count == kMaxRegionBands) continue;  // runs_at_most: <= 2
             r.bands[r.band_count++] = RowRange{static_cast<std::uint16_t>(runs[i].top), static_cast<std::uint16_t>(runs[i].bottom)};
         }
         r.rows = RowRange{r.bands[0].top, r.bands[r.band_count - 1].bottom};
@@ -381,7 +369,7 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
     // hint error of more than a tolerance towards the wrong reading: the wrong reading lies at
     // least a tolerance farther than the chosen one, so the true one, which the error moved away
     // from, is at least half the separation plus half a tolerance off.
-    const std::int32_t tolerance = hint_tolerance_mm(hint, settings);
+    const std::int32_t tolerance = hint_tolerance(hint, settings);
     int chosen = -1;
     std::int32_t chosen_dev = 0;
     for (int i = 0; i < n; ++i) {
