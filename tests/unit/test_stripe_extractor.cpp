@@ -206,9 +206,25 @@ TEST_CASE("converging sheets: stripes that cross in the image are extracted in t
     static StripeExtractor extractor;
     ExtractionSettings s = converging_geometry().settings();
     REQUIRE(extractor.configure(s, converging_geometry().geometry()).ok);
-    // Without a hint both readings explain the peaks equally: nothing is attributed.
-    REQUIRE(extractor.extract(f.view()).status == FrameStatus::StripesAmbiguous);
-    CHECK(extractor.result().stripes[0].valid_columns == 0);
+    // Without a hint both readings explain the peaks equally, and they differ only in which laser
+    // each seabed stripe is: the pipe is extracted (its ends fade, its rows are clear of the
+    // seabeds'), no seabed centre is emitted.
+    const FrameResult& open = extractor.extract(f.view());
+    REQUIRE(open.attribution == Attribution::SeabedAmbiguous);
+    REQUIRE(open.status == FrameStatus::FeaturesFound);
+    for (int laser = 0; laser < 2; ++laser) {
+        const StripeProfile& p = open.stripes[static_cast<std::size_t>(laser)];
+        CHECK(p.pipe.first_column == 500);
+        CHECK(p.pipe.last_column == 800);
+        CHECK(p.seabed_peak_depth_mm == 0);
+        for (std::uint16_t u = 0; u < 1280; ++u) {
+            if (p.column_class[u] == ColumnClass::None) continue;
+            REQUIRE(p.column_class[u] == ColumnClass::Pipe);
+            REQUIRE(std::abs(p.centre_v_q8[u] - ((laser == 0 ? 378 : 645) * 256 + 64)) <= 16);
+        }
+        CHECK(p.valid_columns >= 295);
+        CHECK(p.valid_columns <= 301);
+    }
 
     // The DVL says 700 mm: the crossing reading. Each laser's region is two bands that skip the
     // other laser's stripe between them.

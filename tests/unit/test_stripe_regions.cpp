@@ -356,7 +356,14 @@ TEST_CASE("converging mounting: stripes that cross in the image get two bands of
     // at 480 mm in front of it (laser 1 at 378, laser 2 at 645): in row order laser 1, 2, 1, 2.
     // Split by rows, the peaks read as a seabed at 633 mm, each seabed on the other laser's sheet.
     const std::vector<ScenePeak> scene{{378, 500, 799}, {494, 0, 499, 800, 1279}, {529, 0, 499, 800, 1279}, {645, 500, 799}};
-    CHECK(attribute_scene(scene).status == Attribution::Ambiguous);
+    // Both readings give the pipe peaks to the same lasers: without a hint only the seabeds are
+    // left open, in the reading split by rows.
+    const auto open = attribute_scene(scene);
+    CHECK(open.status == Attribution::SeabedAmbiguous);
+    CHECK(open.regions[0].pipe_peak_row == 378);
+    CHECK(open.regions[1].pipe_peak_row == 645);
+    CHECK(open.regions[0].band_count == 1);
+    CHECK(open.regions[1].band_count == 1);
     // The hint at 700 mm (tolerance 62 mm; the other reading is 67 mm off) takes the crossing
     // reading: each laser's region is two bands, split halfway between neighbouring peaks.
     const auto crossing = attribute_scene(scene, hint_at(700));
@@ -386,8 +393,8 @@ TEST_CASE("converging mounting: stripes that cross in the image get two bands of
     CHECK(split.regions[1].band_count == 1);
     CHECK(split.regions[0].seabed_peak_row == 494);
     CHECK(split.regions[0].pipe_peak_row == 378);
-    // Between the two (a hint nearer one by less than a tolerance): undecided.
-    CHECK(attribute_scene(scene, hint_at(667)).status == Attribution::Ambiguous);
+    // Between the two (a hint nearer one by less than a tolerance): the seabeds stay open.
+    CHECK(attribute_scene(scene, hint_at(667)).status == Attribution::SeabedAmbiguous);
 }
 
 TEST_CASE("converging mounting: a seabed at the sheets' crossing is both lasers' stripe, not attributed", "[stripe][eq4]") {
@@ -409,4 +416,41 @@ TEST_CASE("converging mounting: two pipe peaks either laser could light near the
     const std::vector<ScenePeak> scene{{476, 0, 499, 800, 1279}, {504, 500, 799}, {519, 500, 799}, {547, 0, 499, 800, 1279}};
     CHECK(attribute_scene(scene).status == Attribution::Ambiguous);
     CHECK(attribute_scene(scene, hint_at(740)).status == Attribution::Ambiguous);
+}
+
+TEST_CASE("converging mounting: readings that differ only in the seabeds' lasers attribute the pipe and leave the seabeds open",
+          "[stripe][eq4]") {
+    // Seabed at 600 mm on the near side of the crossing (laser 1 at row 474, laser 2 at 549), a pipe
+    // top at 520 mm (415 / 608). Traded, the seabed peaks read as a seabed at 744 mm under the same
+    // pipe peaks on the same lasers (224 mm high): the pipe is certain, the seabeds are not. The
+    // reading whose lasers' rows do not interleave is the one given.
+    const std::vector<ScenePeak> scene{{415, 500, 799}, {474, 0, 499, 800, 1279}, {549, 0, 499, 800, 1279}, {608, 500, 799}};
+    const auto a = attribute_scene(scene);
+    REQUIRE(a.status == Attribution::SeabedAmbiguous);
+    CHECK(a.regions[0].pipe_peak_row == 415);
+    CHECK(a.regions[0].seabed_peak_row == 474);
+    CHECK(a.regions[1].pipe_peak_row == 608);
+    CHECK(a.regions[1].seabed_peak_row == 549);
+    CHECK(a.regions[0].band_count == 1);
+    CHECK(a.regions[1].band_count == 1);
+    CHECK(a.laser_of_peak[0] == 0);
+    CHECK(a.laser_of_peak[3] == 1);
+    CHECK(a.other_readings >= 1);
+    // The DVL at 600 mm (tolerance 56 mm, the other reading 144 mm off) decides the seabeds too.
+    const auto hinted = attribute_scene(scene, hint_at(600));
+    REQUIRE(hinted.status == Attribution::ResolvedByHint);
+    CHECK(hinted.regions[0].seabed_peak_row == 474);
+    // Limited to the near side of the crossing, the traded reading does not fit: unique.
+    ExtractionSettings near_side = converging().settings();
+    near_side.max_depth_mm = 660;
+    near_side.region_half_width = 40;
+    StripeFrame f;
+    std::vector<RowPeak> peaks;
+    for (const ScenePeak& p : scene) {
+        f.stripe(p.row, p.first, p.last);
+        if (p.first2 >= 0) f.stripe(p.row, p.first2, p.last2);
+        peaks.push_back({static_cast<std::uint16_t>(p.row), p.depth});
+    }
+    CHECK(attribute_peaks(peaks.data(), 4, footprints_of(f, peaks), near_side, converging().geometry(), DepthHint{}).status ==
+          Attribution::Unique);
 }

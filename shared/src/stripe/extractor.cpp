@@ -5,6 +5,81 @@
 
 namespace slv::stripe {
 
+namespace {
+
+// Attribution::SeabedAmbiguous: the rows of both seabed stripes (either laser's), widened by the
+// rows the walk to a pipe end searches and centres on (a stripe there would have been seen). A
+// pipe centre in them could belong to either seabed's stripe.
+RowRange seabed_rows(const std::array<StripeProfile, 2>& stripes, std::int32_t margin) {
+    std::int32_t top = 0x7FFFFFFF;
+    std::int32_t bottom = -1;
+    for (const StripeProfile& s : stripes) {
+        const std::int32_t peak = s.seabed_peak_row;
+        top = peak < top ? peak : top;
+        bottom = peak > bottom ? peak : bottom;
+        for (std::uint32_t u = 0; u < s.column_class.size(); ++u) {
+            if (s.column_class[u] != ColumnClass::Seabed) continue;
+            const std::int32_t row = s.centre_v_q8[u] >> 8;
+            top = row < top ? row : top;
+            bottom = row > bottom ? row : bottom;
+        }
+    }
+    top = top - margin < 0 ? 0 : top - margin;
+    bottom = bottom + margin > 0xFFFF ? 0xFFFF : bottom + margin;
+    return RowRange{static_cast<std::uint16_t>(top), static_cast<std::uint16_t>(bottom)};
+}
+
+// The pipe is the same whichever laser each seabed is if its segment is whole (both ends where its
+// stripe fades, not at a seabed line or a region's edge, which move with the seabeds) and no
+// centre of it, boundary points included, lies in the seabeds' rows.
+bool pipe_clear_of_seabeds(const StripeProfile& profile, RowRange seabeds) {
+    if (profile.status != StripeStatus::PipeFound) return false;
+    if (profile.pipe_end_stop[0] != PipeEndStop::Faded || profile.pipe_end_stop[1] != PipeEndStop::Faded) return false;
+    const auto clear = [&](std::int32_t v_q8) { return (v_q8 >> 8) < seabeds.top || (v_q8 >> 8) > seabeds.bottom; };
+    for (std::uint32_t u = profile.pipe.first_column; u <= profile.pipe.last_column; ++u) {
+        if (profile.column_class[u] == ColumnClass::Pipe && !clear(profile.centre_v_q8[u])) return false;
+    }
+    return clear(profile.pipe.first_v_q8) && clear(profile.pipe.last_v_q8);
+}
+
+// Rows of the centres of the pieces behind the seabed line; empty (top > bottom) if there are none.
+// The walk to the pipe's ends may have written its centres into a piece's columns: those are the
+// pipe's (the segment's columns are skipped).
+RowRange rows_behind_seabed(const PipeSearch& search, const ColumnCentres& centres, const StripeProfile& profile) {
+    std::int32_t top = 0x7FFFFFFF;
+    std::int32_t bottom = -1;
+    for (std::uint8_t i = 0; i < search.piece_count; ++i) {
+        const StripePiece& piece = search.pieces[i];
+        if (piece.piece_class != PieceClass::BehindSeabed) continue;
+        for (std::uint32_t u = piece.first; u <= piece.last; ++u) {
+            const bool on_pipe = profile.pipe_segment_known() && u >= profile.pipe.first_column && u <= profile.pipe.last_column;
+            if (!search.on_sheet[u] || on_pipe) continue;
+            const std::int32_t row = centres.v_q8[u] >> 8;
+            top = row < top ? row : top;
+            bottom = row > bottom ? row : bottom;
+        }
+    }
+    if (bottom < 0) return RowRange{1, 0};
+    return RowRange{static_cast<std::uint16_t>(top), static_cast<std::uint16_t>(bottom)};
+}
+
+// The seabed's laser is not known: its centres are not emitted (the pipe's are).
+void drop_seabed_columns(StripeProfile& profile) {
+    std::uint16_t valid = 0;
+    for (std::uint32_t u = 0; u < profile.column_class.size(); ++u) {
+        if (profile.column_class[u] == ColumnClass::Seabed) {
+            profile.column_class[u] = ColumnClass::None;
+            profile.centre_v_q8[u] = 0;
+            profile.peak[u] = 0;
+        }
+        valid = static_cast<std::uint16_t>(valid + (profile.column_class[u] != ColumnClass::None ? 1 : 0));
+    }
+    profile.valid_columns = valid;
+    profile.seabed_peak_depth_mm = 0;
+}
+
+}  // namespace
+
 SettingsCheck StripeExtractor::configure(const ExtractionSettings& settings, const SheetGeometry& geometry) {
     const SettingsCheck check = validate(settings);
     if (!check.ok) {
@@ -65,10 +140,13 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
     result_.contested_peaks = attribution.contested_peaks;
     std::uint32_t columns_behind = 0;
     bool trough = false;
+    const bool seabed_ambiguous = attribution.status == Attribution::SeabedAmbiguous;
+    RowRange behind[2] = {{1, 0}, {1, 0}};  // rows of the pieces behind each laser's seabed line; empty: none
     for (std::uint8_t laser = 0; laser < 2; ++laser) {
         StripeProfile& profile = result_.stripes[laser];
         extract_stripe(frame, attribution.regions[laser], *geometry_.lasers[laser], profile);
         columns_behind += pipe_search_.columns_behind_first_line;
+        if (seabed_ambiguous) behind[laser] = rows_behind_seabed(pipe_search_, centres_, profile);
         trough = trough || (profile.pipe_segment_known() && segment_nearest_at_ends(pipe_search_, profile.column_class, settings_.min_pipe_height_mm));
     }
     // A stripe behind its seabed says the seabed was not what the attribution took it for: a wide
@@ -82,11 +160,26 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
     const bool banded = attribution.regions[0].band_count > 1 || attribution.regions[1].band_count > 1;
     const bool bands_hold = !banded || (result_.stripes[0].status == StripeStatus::PipeFound &&
                                         result_.stripes[1].status == StripeStatus::PipeFound);
-    if ((result_.attribution == Attribution::ResolvedByHint || result_.attribution == Attribution::Unique) &&
-        ((columns_behind >= settings_.min_pipe_columns && attribution.other_readings > 0) || trough || !bands_hold)) {
+    // Where only the seabeds' lasers are unknown, one laser's seabed is behind the other's seabed
+    // line in one of the readings: pieces behind the line are expected there, on the seabeds' rows
+    // only. The pipes must keep clear of those rows.
+    bool behind_refutes = columns_behind >= settings_.min_pipe_columns && attribution.other_readings > 0;
+    bool pipes_clear = true;
+    if (seabed_ambiguous) {
+        const RowRange seabeds = seabed_rows(result_.stripes, std::int32_t{EndSettings{}.search_rows} + EndSettings{}.centre_rows);
+        pipes_clear = pipe_clear_of_seabeds(result_.stripes[0], seabeds) && pipe_clear_of_seabeds(result_.stripes[1], seabeds);
+        const auto inside = [&](RowRange r) { return r.top > r.bottom || (r.top >= seabeds.top && r.bottom <= seabeds.bottom); };
+        behind_refutes = !inside(behind[0]) || !inside(behind[1]);
+    }
+    if ((result_.attribution == Attribution::ResolvedByHint || result_.attribution == Attribution::Unique || seabed_ambiguous) &&
+        (behind_refutes || trough || !bands_hold || !pipes_clear)) {
         result_.attribution = Attribution::Ambiguous;
         result_.stripes[0] = StripeProfile{};
         result_.stripes[1] = StripeProfile{};
+    }
+    if (result_.attribution == Attribution::SeabedAmbiguous) {
+        drop_seabed_columns(result_.stripes[0]);
+        drop_seabed_columns(result_.stripes[1]);
     }
     if (have_previous_ && frames_since_attributed_ < 0xFFFFFFFFu) {
         ++frames_since_attributed_;

@@ -219,6 +219,18 @@ bool conflict(const Hypothesis& x, const Hypothesis& y, std::uint8_t count) {
     return false;
 }
 
+// True if y is x with its two seabed peaks traded between the lasers and every other peak given to
+// the same laser: the readings disagree on the seabed only.
+bool seabeds_traded(const Hypothesis& x, const Hypothesis& y, std::uint8_t count) {
+    if (x.seabed[0] == kNone || x.seabed[1] == kNone || x.seabed[0] == x.seabed[1]) return false;
+    if (y.seabed[0] != x.seabed[1] || y.seabed[1] != x.seabed[0]) return false;
+    for (std::uint8_t p = 0; p < count; ++p) {
+        if (p == x.seabed[0] || p == x.seabed[1]) continue;
+        if (x.laser_of_peak[p] != y.laser_of_peak[p]) return false;
+    }
+    return true;
+}
+
 // Largest distance of the hypothesis' seabed depths from the hint, or -1 if the hint says nothing.
 std::int32_t hint_deviation(const Hypothesis& h, const PeakDepths& d, const DepthHint& hint) {
     std::int32_t worst = -1;
@@ -310,6 +322,7 @@ const char* describe(Attribution attribution) {
         case Attribution::Unique: return "peaks attributed to the lasers by the sheet geometry";
         case Attribution::ResolvedByHint: return "peaks attributed with the help of the depth hint";
         case Attribution::Ambiguous: return "the peaks fit either laser: not attributed";
+        case Attribution::SeabedAmbiguous: return "raised peaks attributed, the seabed peaks fit either laser: no seabed emitted";
     }
     return "unknown attribution";
 }
@@ -387,8 +400,32 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
         decided = dev >= 0 && dev >= chosen_dev + tolerance;
     }
     if (!decided || hypotheses[chosen].inseparable) {
-        out.status = Attribution::Ambiguous;
-        out.unattributed_peaks = count;
+        // The readings may still agree on every raised peak and differ only in the seabeds: then
+        // take the one whose lasers' rows do not interleave (the extractor checks that its pipes
+        // keep clear of the seabeds, which are left to neither laser).
+        int separate = -1;
+        int separable = 0;
+        int traded = -1;
+        for (int i = 0; i < n; ++i) {
+            if (contender(i) && !hypotheses[i].inseparable && runs_at_most(hypotheses[i].laser_of_peak, count, 1)) {
+                separate = i;
+                ++separable;
+            }
+        }
+        bool only_seabeds = separable == 1;
+        for (int i = 0; i < n && only_seabeds; ++i) {
+            if (i == separate || !contender(i) || !conflict(hypotheses[i], hypotheses[separate], count)) continue;
+            only_seabeds = traded < 0 && !hypotheses[i].inseparable && seabeds_traded(hypotheses[separate], hypotheses[i], count);
+            traded = i;
+        }
+        if (!only_seabeds || traded < 0) {
+            out.status = Attribution::Ambiguous;
+            out.unattributed_peaks = count;
+            return out;
+        }
+        out.other_readings = count_others(separate);
+        out.status = Attribution::SeabedAmbiguous;
+        build_regions(hypotheses[separate], peaks, count, d, settings, out);
         return out;
     }
     out.other_readings = count_others(chosen);

@@ -36,6 +36,11 @@ enum class Attribution : std::uint8_t {
     Unique,          // one attribution explains the peaks clearly better than any other
     ResolvedByHint,  // several did; the depth hint (DVL altitude or the previous frame) chose one
     Ambiguous,       // several did and nothing tells them apart: no stripe is attributed
+    // Several did, and they differ only in which laser each of the two seabed peaks belongs to
+    // (a converging sensor's seabed reading and its mirror beyond the sheets' crossing): every
+    // raised peak is attributed, the seabeds are not. The extractor keeps the frame only if each
+    // laser's pipe is seen whole and clear of both seabed stripes' rows, and emits no seabed centre.
+    SeabedAmbiguous,
 };
 [[nodiscard]] const char* describe(Attribution attribution);
 
