@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <functional>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
@@ -171,6 +173,32 @@ int main(int argc, char** argv) {
                            (clean ? frame.image_clean : frame.image).view());
             manifest << case_name << "\n";
         }
+    }
+    // A frame of the converging sensor (sdk/data/converging-calibration.json) rendered by the
+    // simulator: slv-envelope's altitude sweep, seed 1, case 32 (camera 641 mm above the seabed, a
+    // 62 mm pipe resting on it), stored as it was rendered. Its seabed reading and the mirror beyond
+    // the sheets' crossing differ only in the seabeds' lasers: the pipe is extracted, no seabed.
+    {
+        const fs::path source = golden.parent_path().parent_path() / "sdk" / "data" / "converging-calibration.json";
+        const calibration::SensorCalibration converging = calibration::read_calibration(source);
+        const auto setup = calibration::derive_extraction_setup(converging.geometry);
+        // The calibration is reference frame a_flat_seabed_450's sensor: its tables are those.
+        std::string tables;
+        for (int laser = 0; laser < 2; ++laser) {
+            const std::string table = "sheets_a_flat_seabed_450_laser" + std::to_string(laser + 1) + ".table";
+            std::ifstream in(golden / table, std::ios::binary);
+            const std::vector<char> stored{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+            const auto bytes = triangulation::serialise(setup->tables[static_cast<std::size_t>(laser)]);
+            if (stored.size() != bytes.size() || !std::equal(bytes.begin(), bytes.end(), reinterpret_cast<const std::uint8_t*>(stored.data()))) {
+                throw std::runtime_error(source.string() + " is no longer reference frame a_flat_seabed_450's sensor: " + table + " differs");
+            }
+            tables += (tables.empty() ? "" : " ") + table;
+        }
+        const std::string name = "converging_seabed_open_noisy";
+        test::golden::Frame frame;
+        if (!test::golden::read_pgm((golden / (name + ".pgm")).string(), frame)) throw std::runtime_error("cannot read " + name + ".pgm");
+        write_expected(golden / (name + ".expected"), "golden:" + name + ".pgm", tables, setup->settings, setup->geometry(), frame.view());
+        manifest << name << "\n";
     }
     // The device's compact triangulation tables of the default calibration, with lookups the
     // host computed: the target must reproduce them bit for bit.
