@@ -253,6 +253,38 @@ TEST_CASE("a partly buried pipe rises out of the seabed without a jump: its ends
     CHECK(std::abs(height_q4(c->search.w[200], c->search.seabed.at(c->search.s[200]))) <= 8);  // 0.5 mm
 }
 
+TEST_CASE("a buried pipe with a jump on one side only is not taken for a pipe running to the border", "[stripe][pipe]") {
+    // A pipe of radius 60 mm with its axis 10 mm below the seabed (500 mm, row 670) under columns
+    // 640 +- 237; its shadow hides columns 380-420. The stripe beyond the shadow climbs the pipe and
+    // comes down to the seabed on the right without a jump: one piece from 421 to the border, raised
+    // on average. Read as a buried pipe, it ends where it meets the seabed on the right.
+    auto c = std::make_unique<Case>();
+    for (std::uint16_t u = 0; u < 1280; ++u) {
+        if (u >= 380 && u <= 420) continue;
+        const double x = (u - 640.0) / 4.0;
+        const double h = std::max(0.0, std::sqrt(std::max(0.0, 3600.0 - x * x)) - 10.0);
+        c->line(u, u, row_q8_at_depth(500.0 - h));
+    }
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
+    REQUIRE(c->search.piece_count == 2);
+    REQUIRE(c->search.status == StripeStatus::PipeFound);
+    CHECK(c->search.segment.first_column >= 403);
+    CHECK(c->search.segment.first_column <= 425);
+    CHECK(std::abs(int{c->search.segment.last_column} - 877) <= 3);
+    CHECK(c->classes[1000] == ColumnClass::Seabed);
+    CHECK(c->classes[640] == ColumnClass::Pipe);
+    // A pipe that really runs into the border (no seabed beyond it) stays at the edge.
+    c = std::make_unique<Case>();
+    for (std::uint16_t u = 0; u < 1280; ++u) {
+        if (u >= 380 && u <= 420) continue;
+        const double x = (u - 1100.0) / 4.0;
+        const double h = std::max(0.0, std::sqrt(std::max(0.0, 3600.0 - x * x)) - 10.0);
+        c->line(u, u, row_q8_at_depth(500.0 - h));
+    }
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
+    CHECK(c->search.status != StripeStatus::PipeFound);
+}
+
 TEST_CASE("a bump lower than min_pipe_height_mm is no buried pipe", "[stripe][pipe]") {
     auto c = std::make_unique<Case>();
     for (std::uint16_t u = 0; u < 1280; ++u) {

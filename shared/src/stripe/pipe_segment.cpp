@@ -415,6 +415,39 @@ bool find_buried_segment(PipeSearch& search, const SeabedLine* own, const PieceS
     return true;
 }
 
+bool at_image_edge(const PipeSegment& segment, std::uint16_t width, std::uint8_t gap) {
+    return segment.first_column <= gap || segment.last_column + gap >= width - 1;
+}
+
+// A partly buried pipe that meets the seabed with a jump on one side and without one on the other:
+// its raised piece runs on over the seabed beyond it, out to the image border. Read as flat, the
+// pieces give the buried-pipe search its bump, with the seabed on both sides; if it finds none,
+// the raised pieces and their columns are as they were.
+void retry_as_buried(PipeSearch& search, const SeabedLine* own, const PieceSettings& settings,
+                     std::array<ColumnClass, image::kMaxWidth>& classes) {
+    bool was_raised[kMaxPieces] = {};
+    for (std::uint8_t i = 0; i < search.piece_count; ++i) {
+        StripePiece& piece = search.pieces[i];
+        if (piece.piece_class != PieceClass::Raised) continue;
+        was_raised[i] = true;
+        piece.piece_class = PieceClass::Seabed;
+        for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
+            if (search.on_sheet[u]) classes[u] = ColumnClass::Seabed;
+        }
+    }
+    const PipeSegment edge_segment = search.segment;
+    if (find_buried_segment(search, own, settings, classes)) return;
+    search.segment = edge_segment;
+    for (std::uint8_t i = 0; i < search.piece_count; ++i) {
+        if (!was_raised[i]) continue;
+        StripePiece& piece = search.pieces[i];
+        piece.piece_class = PieceClass::Raised;
+        for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
+            if (search.on_sheet[u]) classes[u] = ColumnClass::Pipe;
+        }
+    }
+}
+
 }  // namespace
 
 void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const triangulation::CompactSheetTable& sheet,
@@ -505,9 +538,11 @@ void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const 
     }
     if (!found || best_span < settings.min_pipe_columns) {
         if (!find_buried_segment(search, own, settings, classes)) return;
+    } else if (at_image_edge(search.segment, width, settings.max_column_gap)) {
+        retry_as_buried(search, own, settings, classes);
     }
     const PipeSegment& segment = search.segment;
-    if (segment.first_column <= settings.max_column_gap || segment.last_column + settings.max_column_gap >= width - 1) {
+    if (at_image_edge(segment, width, settings.max_column_gap)) {
         search.status = StripeStatus::PipeAtImageEdge;
     } else if (runs_out_of_region(centres, width, segment, settings.max_column_gap)) {
         search.status = StripeStatus::PipeBeyondRegion;
