@@ -367,7 +367,11 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
     const auto count_others = [&](int chosen) {
         std::uint8_t others = 0;
         for (int i = 0; i < n; ++i) {
-            if (i != chosen && eligible(i) && conflict(hypotheses[i], hypotheses[chosen], count)) ++others;
+            // Scores < 2^28: doubled, no overflow.
+            if (i != chosen && eligible(i) && hypotheses[i].score * 2 >= hypotheses[chosen].score &&
+                conflict(hypotheses[i], hypotheses[chosen], count)) {
+                ++others;
+            }
         }
         return others;
     };

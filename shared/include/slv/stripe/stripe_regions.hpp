@@ -55,9 +55,10 @@ struct PeakAttribution {
     std::array<std::int8_t, kMaxRowPeaks> laser_of_peak{};  // 0, 1, or -1 (not attributed)
     std::uint8_t unattributed_peaks = 0;  // peaks no laser explains (clutter, a surface beyond the range)
     std::uint8_t contested_peaks = 0;     // raised peaks both lasers could claim: left to neither
-    // Other readings that fit the geometry and give some peak to the other laser, however little
-    // they explain: 0 where the peaks can be read only one way (then nothing the stripes show later
-    // can point to another reading).
+    // Other readings that fit the geometry, give some peak to the other laser and explain at least
+    // half as much as the one taken (summed depths): 0 where the peaks can be read only one way, or
+    // the other ways leave most of them out (then the stripes behind a seabed line that the
+    // extractor sees are a buried pipe's seabed, not a sign of another reading).
     std::uint8_t other_readings = 0;
 };
 
