@@ -43,6 +43,17 @@ PieceSettings settings_for(std::int32_t seabed_row) {
     return s;
 }
 
+// The stripe over a pipe of radius 60 mm whose axis lies 10 mm under the seabed (500 mm, row 670),
+// centred on column `centre` (4 columns a mm), with no centre in columns 380-420 (a shadow).
+void shadowed_buried_pipe(Case& c, double centre) {
+    for (std::uint16_t u = 0; u < 1280; ++u) {
+        if (u >= 380 && u <= 420) continue;
+        const double x = (u - centre) / 4.0;
+        const double h = std::max(0.0, std::sqrt(std::max(0.0, 3600.0 - x * x)) - 10.0);
+        c.line(u, u, row_q8_at_depth(500.0 - h));
+    }
+}
+
 }  // namespace
 
 TEST_CASE("a raised segment between two seabed pieces is the pipe", "[stripe][pipe]") {
@@ -259,12 +270,7 @@ TEST_CASE("a buried pipe with a jump on one side only is not taken for a pipe ru
     // comes down to the seabed on the right without a jump: one piece from 421 to the border, raised
     // on average. Read as a buried pipe, it ends where it meets the seabed on the right.
     auto c = std::make_unique<Case>();
-    for (std::uint16_t u = 0; u < 1280; ++u) {
-        if (u >= 380 && u <= 420) continue;
-        const double x = (u - 640.0) / 4.0;
-        const double h = std::max(0.0, std::sqrt(std::max(0.0, 3600.0 - x * x)) - 10.0);
-        c->line(u, u, row_q8_at_depth(500.0 - h));
-    }
+    shadowed_buried_pipe(*c, 640.0);
     find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     REQUIRE(c->search.piece_count == 2);
     REQUIRE(c->search.status == StripeStatus::PipeFound);
@@ -275,12 +281,7 @@ TEST_CASE("a buried pipe with a jump on one side only is not taken for a pipe ru
     CHECK(c->classes[640] == ColumnClass::Pipe);
     // A pipe that really runs into the border (no seabed beyond it) stays at the edge.
     c = std::make_unique<Case>();
-    for (std::uint16_t u = 0; u < 1280; ++u) {
-        if (u >= 380 && u <= 420) continue;
-        const double x = (u - 1100.0) / 4.0;
-        const double h = std::max(0.0, std::sqrt(std::max(0.0, 3600.0 - x * x)) - 10.0);
-        c->line(u, u, row_q8_at_depth(500.0 - h));
-    }
+    shadowed_buried_pipe(*c, 1100.0);
     find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     CHECK(c->search.status != StripeStatus::PipeFound);
 }

@@ -282,7 +282,14 @@ struct ScenePeak {
     std::int32_t depth = 2000;
 };
 
-PeakAttribution attribute_scene(const std::vector<ScenePeak>& scene, DepthHint hint = {}) {
+ExtractionSettings converging_settings() {
+    ExtractionSettings s = converging().settings();
+    s.region_half_width = 40;
+    return s;
+}
+
+PeakAttribution attribute_scene(const std::vector<ScenePeak>& scene, DepthHint hint = {},
+                                const ExtractionSettings& s = converging_settings()) {
     StripeFrame f;
     std::vector<RowPeak> peaks;
     for (const ScenePeak& p : scene) {
@@ -290,10 +297,17 @@ PeakAttribution attribute_scene(const std::vector<ScenePeak>& scene, DepthHint h
         if (p.first2 >= 0) f.stripe(p.row, p.first2, p.last2);
         peaks.push_back({static_cast<std::uint16_t>(p.row), p.depth});
     }
-    ExtractionSettings s = converging().settings();
-    s.region_half_width = 40;
     return attribute_peaks(peaks.data(), static_cast<std::uint8_t>(peaks.size()), footprints_of(f, peaks), s,
                            converging().geometry(), hint);
+}
+
+// Only the seabeds open: each pipe peak on its laser, in the reading whose rows do not interleave.
+void check_seabeds_open(const PeakAttribution& a, std::uint16_t pipe1, std::uint16_t pipe2) {
+    REQUIRE(a.status == Attribution::SeabedAmbiguous);
+    CHECK(a.regions[0].pipe_peak_row == pipe1);
+    CHECK(a.regions[1].pipe_peak_row == pipe2);
+    CHECK(a.regions[0].band_count == 1);
+    CHECK(a.regions[1].band_count == 1);
 }
 
 DepthHint hint_at(std::int32_t mm) {
@@ -358,12 +372,7 @@ TEST_CASE("converging mounting: stripes that cross in the image get two bands of
     const std::vector<ScenePeak> scene{{378, 500, 799}, {494, 0, 499, 800, 1279}, {529, 0, 499, 800, 1279}, {645, 500, 799}};
     // Both readings give the pipe peaks to the same lasers: without a hint only the seabeds are
     // left open, in the reading split by rows.
-    const auto open = attribute_scene(scene);
-    CHECK(open.status == Attribution::SeabedAmbiguous);
-    CHECK(open.regions[0].pipe_peak_row == 378);
-    CHECK(open.regions[1].pipe_peak_row == 645);
-    CHECK(open.regions[0].band_count == 1);
-    CHECK(open.regions[1].band_count == 1);
+    check_seabeds_open(attribute_scene(scene), 378, 645);
     // The hint at 700 mm (tolerance 62 mm; the other reading is 67 mm off) takes the crossing
     // reading: each laser's region is two bands, split halfway between neighbouring peaks.
     const auto crossing = attribute_scene(scene, hint_at(700));
@@ -426,13 +435,9 @@ TEST_CASE("converging mounting: readings that differ only in the seabeds' lasers
     // reading whose lasers' rows do not interleave is the one given.
     const std::vector<ScenePeak> scene{{415, 500, 799}, {474, 0, 499, 800, 1279}, {549, 0, 499, 800, 1279}, {608, 500, 799}};
     const auto a = attribute_scene(scene);
-    REQUIRE(a.status == Attribution::SeabedAmbiguous);
-    CHECK(a.regions[0].pipe_peak_row == 415);
+    check_seabeds_open(a, 415, 608);
     CHECK(a.regions[0].seabed_peak_row == 474);
-    CHECK(a.regions[1].pipe_peak_row == 608);
     CHECK(a.regions[1].seabed_peak_row == 549);
-    CHECK(a.regions[0].band_count == 1);
-    CHECK(a.regions[1].band_count == 1);
     CHECK(a.laser_of_peak[0] == 0);
     CHECK(a.laser_of_peak[3] == 1);
     CHECK(a.other_readings >= 1);
@@ -441,16 +446,7 @@ TEST_CASE("converging mounting: readings that differ only in the seabeds' lasers
     REQUIRE(hinted.status == Attribution::ResolvedByHint);
     CHECK(hinted.regions[0].seabed_peak_row == 474);
     // Limited to the near side of the crossing, the traded reading does not fit: unique.
-    ExtractionSettings near_side = converging().settings();
+    ExtractionSettings near_side = converging_settings();
     near_side.max_depth_mm = 660;
-    near_side.region_half_width = 40;
-    StripeFrame f;
-    std::vector<RowPeak> peaks;
-    for (const ScenePeak& p : scene) {
-        f.stripe(p.row, p.first, p.last);
-        if (p.first2 >= 0) f.stripe(p.row, p.first2, p.last2);
-        peaks.push_back({static_cast<std::uint16_t>(p.row), p.depth});
-    }
-    CHECK(attribute_peaks(peaks.data(), 4, footprints_of(f, peaks), near_side, converging().geometry(), DepthHint{}).status ==
-          Attribution::Unique);
+    CHECK(attribute_scene(scene, DepthHint{}, near_side).status == Attribution::Unique);
 }
