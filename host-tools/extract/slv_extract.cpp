@@ -124,12 +124,11 @@ void print_result(const stripe::FrameResult& r, double milliseconds) {
         if (s.status == stripe::StripeStatus::NotFound) {
             continue;
         }
+        std::printf("    region rows %u-%u, seabed row %u", s.region_top, s.region_bottom, s.seabed_peak_row);
         if (r.attribution == stripe::Attribution::SeabedAmbiguous) {
-            std::printf("    region rows %u-%u, seabed row %u (either laser's: its centres dropped)", s.region_top, s.region_bottom,
-                        s.seabed_peak_row);
+            std::printf(" (either laser's: its centres dropped)");
         } else {
-            std::printf("    region rows %u-%u, seabed row %u (%d mm on this sheet)", s.region_top, s.region_bottom,
-                        s.seabed_peak_row, static_cast<int>(s.seabed_peak_depth_mm));
+            std::printf(" (%d mm on this sheet)", static_cast<int>(s.seabed_peak_depth_mm));
         }
         if (s.has_pipe_peak) {
             std::printf(", pipe row %u", s.pipe_peak_row);

@@ -7,26 +7,35 @@ namespace slv::stripe {
 
 namespace {
 
+// The rows a set of centres spans; empty (top > bottom) until one is added.
+struct RowSpan {
+    std::int32_t top = 0x7FFFFFFF;
+    std::int32_t bottom = -1;
+    void add(std::int32_t row) {
+        top = row < top ? row : top;
+        bottom = row > bottom ? row : bottom;
+    }
+    // Widened by `margin` rows on both sides, clamped to 0..65535.
+    [[nodiscard]] RowRange range(std::int32_t margin = 0) const {
+        if (bottom < 0) return RowRange{1, 0};
+        const std::int32_t t = top - margin < 0 ? 0 : top - margin;
+        const std::int32_t b = bottom + margin > 0xFFFF ? 0xFFFF : bottom + margin;
+        return RowRange{static_cast<std::uint16_t>(t), static_cast<std::uint16_t>(b)};
+    }
+};
+
 // Attribution::SeabedAmbiguous: the rows of both seabed stripes (either laser's), widened by the
 // rows the walk to a pipe end searches and centres on (a stripe there would have been seen). A
 // pipe centre in them could belong to either seabed's stripe.
 RowRange seabed_rows(const std::array<StripeProfile, 2>& stripes, std::int32_t margin) {
-    std::int32_t top = 0x7FFFFFFF;
-    std::int32_t bottom = -1;
+    RowSpan span;
     for (const StripeProfile& s : stripes) {
-        const std::int32_t peak = s.seabed_peak_row;
-        top = peak < top ? peak : top;
-        bottom = peak > bottom ? peak : bottom;
+        span.add(s.seabed_peak_row);
         for (std::uint32_t u = 0; u < s.column_class.size(); ++u) {
-            if (s.column_class[u] != ColumnClass::Seabed) continue;
-            const std::int32_t row = s.centre_v_q8[u] >> 8;
-            top = row < top ? row : top;
-            bottom = row > bottom ? row : bottom;
+            if (s.column_class[u] == ColumnClass::Seabed) span.add(s.centre_v_q8[u] >> 8);
         }
     }
-    top = top - margin < 0 ? 0 : top - margin;
-    bottom = bottom + margin > 0xFFFF ? 0xFFFF : bottom + margin;
-    return RowRange{static_cast<std::uint16_t>(top), static_cast<std::uint16_t>(bottom)};
+    return span.range(margin);
 }
 
 // The pipe is the same whichever laser each seabed is if its segment is whole (both ends where its
@@ -46,21 +55,16 @@ bool pipe_clear_of_seabeds(const StripeProfile& profile, RowRange seabeds) {
 // The walk to the pipe's ends may have written its centres into a piece's columns: those are the
 // pipe's (the segment's columns are skipped).
 RowRange rows_behind_seabed(const PipeSearch& search, const ColumnCentres& centres, const StripeProfile& profile) {
-    std::int32_t top = 0x7FFFFFFF;
-    std::int32_t bottom = -1;
+    RowSpan span;
     for (std::uint8_t i = 0; i < search.piece_count; ++i) {
         const StripePiece& piece = search.pieces[i];
         if (piece.piece_class != PieceClass::BehindSeabed) continue;
         for (std::uint32_t u = piece.first; u <= piece.last; ++u) {
             const bool on_pipe = profile.pipe_segment_known() && u >= profile.pipe.first_column && u <= profile.pipe.last_column;
-            if (!search.on_sheet[u] || on_pipe) continue;
-            const std::int32_t row = centres.v_q8[u] >> 8;
-            top = row < top ? row : top;
-            bottom = row > bottom ? row : bottom;
+            if (search.on_sheet[u] && !on_pipe) span.add(centres.v_q8[u] >> 8);
         }
     }
-    if (bottom < 0) return RowRange{1, 0};
-    return RowRange{static_cast<std::uint16_t>(top), static_cast<std::uint16_t>(bottom)};
+    return span.range();
 }
 
 // The seabed's laser is not known: its centres are not emitted (the pipe's are).

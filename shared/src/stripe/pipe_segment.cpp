@@ -316,6 +316,19 @@ std::uint16_t contact_column(const PipeSearch& search, const std::int32_t* heigh
     return static_cast<std::uint16_t>(contact);
 }
 
+// Gives piece i its class and its on-sheet columns the class that goes with it (a raised piece is
+// the pipe's, one behind the seabed is dropped, any other is the seabed's).
+void set_piece_class(PipeSearch& search, std::uint8_t i, PieceClass piece_class, std::array<ColumnClass, image::kMaxWidth>& classes) {
+    StripePiece& piece = search.pieces[i];
+    piece.piece_class = piece_class;
+    const ColumnClass cls = piece_class == PieceClass::Raised         ? ColumnClass::Pipe
+                            : piece_class == PieceClass::BehindSeabed ? ColumnClass::None
+                                                                      : ColumnClass::Seabed;
+    for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
+        if (search.on_sheet[u]) classes[u] = cls;
+    }
+}
+
 // A partly buried pipe rises out of the seabed without a jump: its stripe stays one piece with the
 // seabed around it, and no piece is raised. Within the flat pieces, the widest run of raised
 // columns is the pipe, measured from the seabed line refitted without it; with that line no flat
@@ -397,12 +410,7 @@ bool find_buried_segment(PipeSearch& search, const SeabedLine* own, const PieceS
     search.seabed = line;
     // Pieces the first line put behind the seabed are the seabed now.
     for (std::uint8_t i = 0; i < search.piece_count; ++i) {
-        StripePiece& piece = search.pieces[i];
-        if (piece.piece_class != PieceClass::BehindSeabed) continue;
-        piece.piece_class = PieceClass::Seabed;
-        for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
-            if (search.on_sheet[u]) classes[u] = ColumnClass::Seabed;
-        }
+        if (search.pieces[i].piece_class == PieceClass::BehindSeabed) set_piece_class(search, i, PieceClass::Seabed, classes);
     }
     search.pieces_behind_seabed = pieces_behind;
     search.columns_behind_seabed = columns_behind;
@@ -427,24 +435,14 @@ void retry_as_buried(PipeSearch& search, const SeabedLine* own, const PieceSetti
                      std::array<ColumnClass, image::kMaxWidth>& classes) {
     bool was_raised[kMaxPieces] = {};
     for (std::uint8_t i = 0; i < search.piece_count; ++i) {
-        StripePiece& piece = search.pieces[i];
-        if (piece.piece_class != PieceClass::Raised) continue;
-        was_raised[i] = true;
-        piece.piece_class = PieceClass::Seabed;
-        for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
-            if (search.on_sheet[u]) classes[u] = ColumnClass::Seabed;
-        }
+        was_raised[i] = search.pieces[i].piece_class == PieceClass::Raised;
+        if (was_raised[i]) set_piece_class(search, i, PieceClass::Seabed, classes);
     }
     const PipeSegment edge_segment = search.segment;
     if (find_buried_segment(search, own, settings, classes)) return;
     search.segment = edge_segment;
     for (std::uint8_t i = 0; i < search.piece_count; ++i) {
-        if (!was_raised[i]) continue;
-        StripePiece& piece = search.pieces[i];
-        piece.piece_class = PieceClass::Raised;
-        for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
-            if (search.on_sheet[u]) classes[u] = ColumnClass::Pipe;
-        }
+        if (was_raised[i]) set_piece_class(search, i, PieceClass::Raised, classes);
     }
 }
 
@@ -489,26 +487,21 @@ void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const 
     search.seabed = find_seabed(search, own, settings);
     search.status = StripeStatus::NoPipe;
     for (std::uint8_t i = 0; i < search.piece_count; ++i) {
-        StripePiece& piece = search.pieces[i];
-        piece.piece_class = PieceClass::Seabed;
+        const StripePiece& piece = search.pieces[i];
+        PieceClass piece_class = PieceClass::Seabed;
         if (search.seabed.found) {
             const std::int32_t height = mean_height(piece, search.seabed);
             if (behind_line(piece, own[i], search.seabed, settings.seabed_tolerance_mm)) {
-                piece.piece_class = PieceClass::BehindSeabed;
+                piece_class = PieceClass::BehindSeabed;
                 ++search.pieces_behind_seabed;
                 search.columns_behind_seabed = static_cast<std::uint16_t>(search.columns_behind_seabed + piece.columns);
             } else if (height >= 16 * std::int32_t{settings.min_pipe_height_mm}) {
-                piece.piece_class = PieceClass::Raised;
+                piece_class = PieceClass::Raised;
             } else if (height > 16 * std::int32_t{settings.seabed_tolerance_mm}) {
-                piece.piece_class = PieceClass::Between;
+                piece_class = PieceClass::Between;
             }
         }
-        const ColumnClass cls = piece.piece_class == PieceClass::Raised         ? ColumnClass::Pipe
-                                : piece.piece_class == PieceClass::BehindSeabed ? ColumnClass::None
-                                                                                : ColumnClass::Seabed;
-        for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
-            if (search.on_sheet[u]) classes[u] = cls;
-        }
+        set_piece_class(search, i, piece_class, classes);
     }
     search.columns_behind_first_line = search.columns_behind_seabed;
     // Widest run of consecutive raised pieces (a dropped piece between them does not break it).

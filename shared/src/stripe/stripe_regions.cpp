@@ -231,6 +231,29 @@ bool seabeds_traded(const Hypothesis& x, const Hypothesis& y, std::uint8_t count
     return true;
 }
 
+// The readings may still agree on every raised peak and differ only in the seabeds. Returns the
+// one contender whose lasers' rows do not interleave if every contender that conflicts with it is
+// it with the seabeds traded (and not inseparable), and there is such a contender; else -1. The
+// extractor checks that its pipes keep clear of the seabeds, which are left to neither laser.
+int seabeds_only_reading(const Hypothesis* hypotheses, int n, std::uint8_t count, const auto& contender) {
+    int separate = -1;
+    int separable = 0;
+    for (int i = 0; i < n; ++i) {
+        if (contender(i) && !hypotheses[i].inseparable && runs_at_most(hypotheses[i].laser_of_peak, count, 1)) {
+            separate = i;
+            ++separable;
+        }
+    }
+    if (separable != 1) return -1;
+    int traded = 0;
+    for (int i = 0; i < n; ++i) {
+        if (i == separate || !contender(i) || !conflict(hypotheses[i], hypotheses[separate], count)) continue;
+        if (traded > 0 || hypotheses[i].inseparable || !seabeds_traded(hypotheses[separate], hypotheses[i], count)) return -1;
+        ++traded;
+    }
+    return traded == 1 ? separate : -1;
+}
+
 // Largest distance of the hypothesis' seabed depths from the hint, or -1 if the hint says nothing.
 std::int32_t hint_deviation(const Hypothesis& h, const PeakDepths& d, const DepthHint& hint) {
     std::int32_t worst = -1;
@@ -404,25 +427,8 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
         decided = dev >= 0 && dev >= chosen_dev + tolerance;
     }
     if (!decided || hypotheses[chosen].inseparable) {
-        // The readings may still agree on every raised peak and differ only in the seabeds: then
-        // take the one whose lasers' rows do not interleave (the extractor checks that its pipes
-        // keep clear of the seabeds, which are left to neither laser).
-        int separate = -1;
-        int separable = 0;
-        int traded = -1;
-        for (int i = 0; i < n; ++i) {
-            if (contender(i) && !hypotheses[i].inseparable && runs_at_most(hypotheses[i].laser_of_peak, count, 1)) {
-                separate = i;
-                ++separable;
-            }
-        }
-        bool only_seabeds = separable == 1;
-        for (int i = 0; i < n && only_seabeds; ++i) {
-            if (i == separate || !contender(i) || !conflict(hypotheses[i], hypotheses[separate], count)) continue;
-            only_seabeds = traded < 0 && !hypotheses[i].inseparable && seabeds_traded(hypotheses[separate], hypotheses[i], count);
-            traded = i;
-        }
-        if (!only_seabeds || traded < 0) {
+        const int separate = seabeds_only_reading(hypotheses, n, count, contender);
+        if (separate < 0) {
             out.status = Attribution::Ambiguous;
             out.unattributed_peaks = count;
             return out;
