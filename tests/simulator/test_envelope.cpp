@@ -367,3 +367,30 @@ TEST_CASE("envelope: converging sheets around their crossing never put a centre 
         CHECK(all.noisy.false_features == 0);
     }
 }
+
+// The frames of the seed-2 envelope that put centres on the wrong sheet at 0d05b01: a support's top
+// taken for a seabed with the hint's help (free-span #40), the other laser's pipe taken for the
+// seabed where a 192 mm pipe's top lies at the seabed's mirror depth (diameter #60, with the hint),
+// and a rising leg standing 330 mm over the seabed on one sheet (rising-leg #47, with and without
+// the hint), whose seabed-traded mirror was the only reading within max_pipe_height_mm.
+TEST_CASE("envelope: the seed-2 frames that used the wrong sheet at 0d05b01 do not", "[sim][envelope-safety]") {
+    SweepOptions seed2;
+    seed2.seed = 2;
+    std::vector<Sweep> sweeps;
+    for (const auto& [name, index] : {std::pair{"free-span", 40}, std::pair{"diameter", 60}, std::pair{"rising-leg", 47}}) {
+        Sweep s = build_sweep(*find_sweep(name), Mounting::Converging, seed2);
+        REQUIRE(static_cast<int>(s.cases.size()) > index);
+        s.cases = {s.cases[static_cast<std::size_t>(index)]};
+        sweeps.push_back(std::move(s));
+    }
+    for (const bool dvl_hint : {false, true}) {
+        RunOptions options;
+        options.dvl_hint = dvl_hint;
+        const std::vector<FrameRecord> records = run_sweeps(sweeps, options);
+        REQUIRE(records.size() == 3);
+        const SweepSummary all = total(summarise(records), Mounting::Converging);
+        INFO((dvl_hint ? "with" : "without") << " the DVL hint");
+        CHECK(all.clean.wrong_sheet == 0);
+        CHECK(all.noisy.wrong_sheet == 0);
+    }
+}

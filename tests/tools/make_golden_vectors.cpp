@@ -174,11 +174,15 @@ int main(int argc, char** argv) {
             manifest << case_name << "\n";
         }
     }
-    // A frame of the converging sensor (sdk/data/converging-calibration.json) rendered by the
-    // simulator: slv-envelope's altitude sweep, seed 1, case 32 (camera 641 mm above the seabed, a
-    // 62 mm pipe resting on it), stored as it was rendered. Its seabed reading and the mirror beyond
-    // the sheets' crossing differ only in the seabeds' lasers: the pipe is extracted, no seabed.
-    {
+    // Frames of the converging sensor (sdk/data/converging-calibration.json) rendered by the
+    // simulator, stored as they were rendered:
+    // - converging_seabed_open_noisy: slv-envelope's altitude sweep, seed 1, case 32 (camera 641 mm
+    //   above the seabed, a 62 mm pipe resting on it). Its seabed reading and the mirror beyond the
+    //   sheets' crossing differ only in the seabeds' lasers: the pipe is extracted, no seabed.
+    // - converging_cross_section_noisy: the slope sweep, seed 1, case 5 (camera 540 mm above the
+    //   seabed, a 66 mm pipe resting on it). Its mirror reading (the lasers swapped) makes both
+    //   pipes troughs: the pipes' cross-sections decide (Attribution::ResolvedByCrossSection).
+    for (const std::string name : {"converging_seabed_open_noisy", "converging_cross_section_noisy"}) {
         const fs::path source = golden.parent_path().parent_path() / "sdk" / "data" / "converging-calibration.json";
         const calibration::SensorCalibration converging = calibration::read_calibration(source);
         const auto setup = calibration::derive_extraction_setup(converging.geometry);
@@ -194,7 +198,6 @@ int main(int argc, char** argv) {
             }
             tables += (tables.empty() ? "" : " ") + table;
         }
-        const std::string name = "converging_seabed_open_noisy";
         test::golden::Frame frame;
         if (!test::golden::read_pgm((golden / (name + ".pgm")).string(), frame)) throw std::runtime_error("cannot read " + name + ".pgm");
         write_expected(golden / (name + ".expected"), "golden:" + name + ".pgm", tables, setup->settings, setup->geometry(), frame.view());

@@ -66,12 +66,12 @@ inline void append(std::string& out, const char* format, long a = 0, long b = 0,
 #define SLV_GOLDEN_SETTINGS(X)                                                                      \
     X(image_width) X(image_height) X(roi_half_width) X(diff_half_width) X(region_half_width)        \
     X(min_peak_separation) X(min_peak_excess) X(min_depth_mm) X(max_depth_mm) X(max_seabed_step_mm)  \
-    X(max_pipe_height_mm) X(ambiguity_ratio_q8) X(hint_tolerance_mm) X(hint_tolerance_permille)        \
+    X(max_pipe_height_mm) X(ambiguity_ratio_q8) X(min_pipe_bulge_q8) X(hint_tolerance_mm) X(hint_tolerance_permille)        \
     X(hint_max_age_frames)                                                                          \
     X(min_contrast) X(otsu_row_step) X(low_threshold_q8)                                           \
     X(min_blob_area) X(max_stripe_thickness) X(centre_fringe) X(piece_jump) X(max_column_gap)        \
     X(min_pipe_columns) X(seabed_tolerance_mm) X(min_pipe_height_mm)
-inline constexpr int kGoldenSettingCount = 26;
+inline constexpr int kGoldenSettingCount = 27;
 
 inline std::string format_settings(const stripe::ExtractionSettings& s) {
     std::string out;

@@ -4,6 +4,7 @@
 
 #include "frame_painter.hpp"
 #include "linear_sheet.hpp"
+#include "round_pipe_frame.hpp"
 #include "slv/stripe/extractor.hpp"
 
 using namespace slv::stripe;
@@ -262,4 +263,44 @@ TEST_CASE("converging sheets: stripes that cross in the image are extracted in t
     CHECK(l1.valid_columns > 1200);
     CHECK(l2.valid_columns > 1200);
     extractor.set_seabed_hint(0);
+}
+
+TEST_CASE("converging sheets: a round pipe's mirror reading is a trough, so the frame is read without a hint",
+          "[stripe][extractor]") {
+    // Seabed 574 mm under the pipe, sloping by 40 mm over the image's width (its stripes slant by
+    // about 25 rows), a pipe of radius 45 mm with its top at 487 mm, in front of the crossing:
+    // laser 1 at rows 385 (top) and about 457, laser 2 at about 566 and 638. The lasers swapped (a
+    // seabed near 1040 mm, a pipe 250 mm tall) explain the row peaks as well, and the slanted
+    // seabed stripes do not reach beyond the pipe at their peaks' rows (no footprint rule applies);
+    // so do the seabeds alone swapped.
+    slv::test::RoundPipeScene scene;
+    scene.seabed_slope_mm_per_1000_columns = 31;
+    const slv::test::FramePainter f = slv::test::round_pipe_frame(scene);
+    static StripeExtractor extractor;
+    ExtractionSettings s = slv::test::converging_test_geometry().settings();
+    REQUIRE(extractor.configure(s, slv::test::converging_test_geometry().geometry()).ok);
+    const FrameResult& r = extractor.extract(f.view());
+    // The mirror's pipes are troughs: the pipes are attributed, the seabeds stay open.
+    REQUIRE(r.attribution == Attribution::SeabedAmbiguous);
+    REQUIRE(r.status == FrameStatus::FeaturesFound);
+    for (int laser = 0; laser < 2; ++laser) {
+        const StripeProfile& p = r.stripes[static_cast<std::size_t>(laser)];
+        INFO("laser " << laser + 1);
+        CHECK(p.pipe_peak_row == (laser == 0 ? 385 : 638));
+        int checked = 0;
+        for (std::uint16_t u = 0; u < 1280; ++u) {
+            if (p.column_class[u] != ColumnClass::Pipe) continue;
+            const std::int32_t z_q8 = slv::test::round_pipe_depth_q8(scene, u);
+            REQUIRE(z_q8 > 0);
+            REQUIRE(std::abs(p.centre_v_q8[u] - slv::test::converging_row_q8(laser, z_q8)) <= 256);
+            ++checked;
+        }
+        CHECK(checked > 300);
+    }
+    // Without the cross-section (no bulge is enough) the same frame is ambiguous.
+    s.min_pipe_bulge_q8 = 256;
+    REQUIRE(extractor.configure(s, slv::test::converging_test_geometry().geometry()).ok);
+    const FrameResult& no_cue = extractor.extract(f.view());
+    CHECK(describe(no_cue.attribution) == std::string(describe(Attribution::Ambiguous)));
+    CHECK(no_cue.status == FrameStatus::StripesAmbiguous);
 }

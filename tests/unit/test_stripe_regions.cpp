@@ -450,3 +450,22 @@ TEST_CASE("converging mounting: readings that differ only in the seabeds' lasers
     near_side.max_depth_mm = 660;
     CHECK(attribute_scene(scene, DepthHint{}, near_side).status == Attribution::Unique);
 }
+
+TEST_CASE("converging mounting: a support's top between the seabeds is not taken for a seabed with the hint's help",
+          "[stripe][eq4]") {
+    // A free span over a support block, seabed at 760 mm behind the crossing (laser 2 at row 468,
+    // laser 1 at 555), the pipe's top at 480 mm (378 / 645) over columns 200-1079, the support's
+    // top beside it (laser 1 at 487: 621 mm, laser 2 at 534: 624 mm, a slight roll) over columns
+    // 100-199 and 1080-1199. The true reading interleaves the lasers' rows three times: it cannot
+    // be split by rows, so the frame is not attributed. A separable reading takes laser 1's support
+    // top for laser 2's seabed and leaves the true seabed unexplained; with a hint near both it won
+    // (peaks 2 and 3 on the wrong lasers) while the true reading got no credit for the support.
+    const std::vector<ScenePeak> scene{{378, 200, 1079, -1, -1, 143000}, {468, 0, 99, 1200, 1279, 39000},
+                                       {487, 100, 199, 1080, 1199, 85000}, {534, 100, 199, 1080, 1199, 77000},
+                                       {555, 0, 99, 1200, 1279, 37000},    {645, 200, 1079, -1, -1, 141000}};
+    CHECK(attribute_scene(scene).status == Attribution::Ambiguous);
+    for (const std::int32_t hint_mm : {740, 760, 780}) {
+        INFO("hint " << hint_mm << " mm");
+        CHECK(attribute_scene(scene, hint_at(hint_mm)).status == Attribution::Ambiguous);
+    }
+}

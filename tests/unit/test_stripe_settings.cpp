@@ -44,6 +44,8 @@ TEST_CASE("out-of-range settings are refused with their field", "[stripe][settin
     refused([](auto& s) { s.max_seabed_step_mm = 0; }, "max_seabed_step_mm");
     refused([](auto& s) { s.max_pipe_height_mm = 4001; }, "max_pipe_height_mm");
     refused([](auto& s) { s.ambiguity_ratio_q8 = 0; }, "ambiguity_ratio_q8");
+    refused([](auto& s) { s.min_pipe_bulge_q8 = 0; }, "min_pipe_bulge_q8");
+    refused([](auto& s) { s.min_pipe_bulge_q8 = 257; }, "min_pipe_bulge_q8");
     refused([](auto& s) { s.ambiguity_ratio_q8 = 257; }, "ambiguity_ratio_q8");
     refused([](auto& s) { s.hint_tolerance_mm = 0; }, "hint_tolerance_mm");
     refused([](auto& s) { s.min_contrast = 0; }, "min_contrast");

@@ -137,7 +137,7 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
     }
     find_peak_footprints(frame, peaks.data(), result_.peak_count, settings_.min_contrast, footprints_);
     const PeakAttribution attribution =
-        attribute_peaks(peaks.data(), result_.peak_count, footprints_, settings_, geometry_, current_hint());
+        attribute_peaks(peaks.data(), result_.peak_count, footprints_, settings_, geometry_, current_hint(), &frame);
     result_.attribution = attribution.status;
     result_.peak_laser = attribution.laser_of_peak;
     result_.unattributed_peaks = attribution.unattributed_peaks;
@@ -175,8 +175,16 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
         const auto inside = [&](RowRange r) { return r.top > r.bottom || (r.top >= seabeds.top && r.bottom <= seabeds.bottom); };
         behind_refutes = !inside(behind[0]) || !inside(behind[1]);
     }
-    if ((result_.attribution == Attribution::ResolvedByHint || result_.attribution == Attribution::Unique || seabed_ambiguous) &&
-        (behind_refutes || trough || !bands_hold || !pipes_clear)) {
+    // The hint or the pipe's cross-section chose between readings: a pipe that runs out of the
+    // chosen reading's region (the other laser's pipe taken for this laser's seabed) says the frame
+    // does not bear the choice out.
+    const bool chosen_between = result_.attribution == Attribution::ResolvedByHint ||
+                                result_.attribution == Attribution::ResolvedByCrossSection;
+    const bool choice_refuted = chosen_between &&
+                              (result_.stripes[0].status == StripeStatus::PipeBeyondRegion ||
+                               result_.stripes[1].status == StripeStatus::PipeBeyondRegion);
+    if ((chosen_between || result_.attribution == Attribution::Unique || seabed_ambiguous) &&
+        (behind_refutes || trough || !bands_hold || !pipes_clear || choice_refuted)) {
         result_.attribution = Attribution::Ambiguous;
         result_.stripes[0] = StripeProfile{};
         result_.stripes[1] = StripeProfile{};
@@ -188,7 +196,7 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
     if (have_previous_ && frames_since_attributed_ < 0xFFFFFFFFu) {
         ++frames_since_attributed_;
     }
-    if (result_.attribution == Attribution::Unique || result_.attribution == Attribution::ResolvedByHint) {
+    if (result_.attribution == Attribution::Unique || chosen_between) {
         for (int laser = 0; laser < 2; ++laser) {
             previous_seabed_mm_[laser] = attribution.regions[static_cast<std::size_t>(laser)].seabed_depth_mm;
         }

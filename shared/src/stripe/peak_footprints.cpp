@@ -19,7 +19,8 @@ bool share_columns(const PeakFootprints& f, std::uint8_t p, std::uint8_t q) {
     return 2 * shared > smaller;
 }
 
-// First and last set sample of a footprint, or false if it is empty.
+}  // namespace
+
 bool footprint_span(const PeakFootprints& f, std::uint8_t p, int& first, int& last) {
     first = -1;
     last = -1;
@@ -31,7 +32,6 @@ bool footprint_span(const PeakFootprints& f, std::uint8_t p, int& first, int& la
     }
     return first >= 0;
 }
-}  // namespace
 
 void find_peak_footprints(const image::ImageView& image, const RowPeak* peaks, std::uint8_t count,
                           std::uint8_t min_contrast, PeakFootprints& out) {

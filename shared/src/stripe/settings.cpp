@@ -48,6 +48,9 @@ SettingsCheck validate(const ExtractionSettings& s) {
     if (!in_range(s.max_seabed_step_mm, 1, 4000)) {
         return refuse("max_seabed_step_mm", "must be 1..4000 mm");
     }
+    if (!in_range(s.min_pipe_bulge_q8, 1, 256)) {
+        return refuse("min_pipe_bulge_q8", "must be 1..256 (Q8: up to 1)");
+    }
     if (!in_range(s.max_pipe_height_mm, 1, 4000)) {
         return refuse("max_pipe_height_mm", "must be 1..4000 mm");
     }

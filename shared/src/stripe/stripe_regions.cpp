@@ -1,5 +1,7 @@
 #include "slv/stripe/stripe_regions.hpp"
 
+#include "slv/stripe/pipe_cross_section.hpp"
+
 namespace slv::stripe {
 namespace {
 
@@ -188,14 +190,20 @@ Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uin
             crossing_way = crossing_way || ((agreed[i] == 0 || agreed[i] == 1) && agreed[i] != laser && near_crossing);
         }
     }
+    // Where every valid way interleaves (stripes crossing in the image, e.g. a support's top between
+    // the seabeds), the reading explains those peaks all the same: it is credited for them, so that
+    // it rivals a separable reading that explains less, and it is inseparable.
+    const bool only_interleaved = interleaved != 0 && open_count > 0 && agreed[0] < 0;
     for (int i = 0; i < open_count; ++i) {
         if (agreed[i] == 0 || agreed[i] == 1) {
             h.laser_of_peak[open[i]] = static_cast<std::int8_t>(agreed[i]);
             h.score += peaks[open[i]].depth;
         } else {
+            h.score += only_interleaved ? peaks[open[i]].depth : 0;
             ++h.contested;
         }
     }
+    crossing_way = crossing_way || only_interleaved;
     h.valid = true;
     h.inseparable = a == b || crossing_way || !runs_at_most(h.laser_of_peak, count, kMaxRegionBands);
     // A peak left to neither laser where both sheets put it at the same depth: both lasers' stripes
@@ -252,6 +260,101 @@ int seabeds_only_reading(const Hypothesis* hypotheses, int n, std::uint8_t count
         ++traded;
     }
     return traded == 1 ? separate : -1;
+}
+
+// The nearest raised peak of each laser in h (build_regions' pipe peak), or false if a laser has none.
+bool pipe_peaks(const Hypothesis& h, const PeakDepths& d, std::uint8_t count, std::uint8_t out[2]) {
+    for (int laser = 0; laser < 2; ++laser) {
+        if (h.seabed[laser] == kNone) return false;
+        std::int32_t nearest = d.mm[laser][h.seabed[laser]];
+        int found = -1;
+        for (std::uint8_t p = 0; p < count; ++p) {
+            if (h.laser_of_peak[p] != laser || p == h.seabed[laser] || d.mm[laser][p] >= nearest) continue;
+            nearest = d.mm[laser][p];
+            found = p;
+        }
+        if (found < 0) return false;
+        out[laser] = static_cast<std::uint8_t>(found);
+    }
+    return true;
+}
+
+// The stripes of the pipe peaks, followed once each (pipe_cross_section.hpp), and their shape on
+// each sheet: the smaller bulge of a reading's two pipes, or -1 where it cannot be judged.
+struct CrossSections {
+    const image::ImageView& image;
+    const RowPeak* peaks;
+    std::uint8_t count;
+    const PeakFootprints& footprints;
+    const SheetGeometry& geometry;
+    std::uint8_t min_contrast;
+    StripeArc arcs[kMaxRowPeaks];
+    bool followed[kMaxRowPeaks] = {};
+
+    std::int32_t bulge_q8(const Hypothesis& h, const PeakDepths& d) {
+        std::uint8_t pipe[2];
+        if (!pipe_peaks(h, d, count, pipe)) return -1;
+        std::int32_t worst = 0x7FFFFFFF;
+        for (int laser = 0; laser < 2; ++laser) {
+            const std::uint8_t p = pipe[laser];
+            if (!followed[p]) {
+                arcs[p] = follow_stripe_arc(image, peaks, count, p, footprints, min_contrast);
+                followed[p] = true;
+            }
+            const std::int32_t b = arc_bulge_q8(arcs[p], *geometry.lasers[laser]);
+            if (b < 0) return -1;
+            worst = b < worst ? b : worst;
+        }
+        return worst;
+    }
+};
+
+// True if every peak that x and y give to different lasers is a seabed peak in one of them (with
+// same_pipe_peaks: the seabeds traded, or a crossing reading beside a split one).
+bool differ_in_seabeds_only(const Hypothesis& x, const Hypothesis& y, std::uint8_t count) {
+    for (std::uint8_t p = 0; p < count; ++p) {
+        const std::int8_t lx = x.laser_of_peak[p];
+        const std::int8_t ly = y.laser_of_peak[p];
+        if (lx == kNone || ly == kNone || lx == kBoth || ly == kBoth || lx == ly) continue;
+        const bool seabed = p == x.seabed[0] || p == x.seabed[1] || p == y.seabed[0] || p == y.seabed[1];
+        if (!seabed) return false;
+    }
+    return true;
+}
+
+// True if x and y take the same peak for each laser's pipe (pipe_peaks).
+bool same_pipe_peaks(const Hypothesis& x, const Hypothesis& y, const PeakDepths& d, std::uint8_t count) {
+    std::uint8_t px[2], py[2];
+    return pipe_peaks(x, d, count, px) && pipe_peaks(y, d, count, py) && px[0] == py[0] && px[1] == py[1];
+}
+
+// The one separable contender whose pipes both bulge towards the camera by min_pipe_bulge_q8 if
+// every contender that conflicts with it has a pipe that bulges less (a trough: the mirror, or a
+// seabed piece read as a pipe) or has the same pipe peaks and differs from it in the seabeds only
+// (then seabeds_open: the extractor checks the pipes keep clear of the seabeds, as for
+// SeabedAmbiguous); else -1.
+int round_pipe_reading(const Hypothesis* hypotheses, int n, std::uint8_t count, const auto& contender, const PeakDepths& d,
+                       CrossSections& sections, const ExtractionSettings& s, bool& seabeds_open) {
+    seabeds_open = false;
+    int chosen = -1;
+    for (int i = 0; i < n; ++i) {
+        if (!contender(i) || hypotheses[i].inseparable || !runs_at_most(hypotheses[i].laser_of_peak, count, 1)) continue;
+        if (sections.bulge_q8(hypotheses[i], d) < std::int32_t{s.min_pipe_bulge_q8}) continue;
+        if (chosen >= 0 && conflict(hypotheses[i], hypotheses[chosen], count)) return -1;
+        if (chosen < 0 || hypotheses[i].score > hypotheses[chosen].score) chosen = i;
+    }
+    if (chosen < 0) return -1;
+    for (int i = 0; i < n; ++i) {
+        if (i == chosen || !contender(i) || !conflict(hypotheses[i], hypotheses[chosen], count)) continue;
+        if (same_pipe_peaks(hypotheses[chosen], hypotheses[i], d, count) &&
+            differ_in_seabeds_only(hypotheses[chosen], hypotheses[i], count)) {
+            seabeds_open = true;
+            continue;
+        }
+        const std::int32_t b = sections.bulge_q8(hypotheses[i], d);
+        if (b < 0 || b >= std::int32_t{s.min_pipe_bulge_q8}) return -1;
+    }
+    return chosen;
 }
 
 // Largest distance of the hypothesis' seabed depths from the hint, or -1 if the hint says nothing.
@@ -346,12 +449,14 @@ const char* describe(Attribution attribution) {
         case Attribution::ResolvedByHint: return "peaks attributed with the help of the depth hint";
         case Attribution::Ambiguous: return "the peaks fit either laser: not attributed";
         case Attribution::SeabedAmbiguous: return "raised peaks attributed, the seabed peaks fit either laser: no seabed emitted";
+        case Attribution::ResolvedByCrossSection: return "peaks attributed by the pipes' cross-sections (no other reading's pipes both bulge towards the camera)";
     }
     return "unknown attribution";
 }
 
 PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const PeakFootprints& footprints,
-                                const ExtractionSettings& settings, const SheetGeometry& geometry, const DepthHint& hint) {
+                                const ExtractionSettings& settings, const SheetGeometry& geometry, const DepthHint& hint,
+                                const image::ImageView* image) {
     PeakAttribution out;
     out.laser_of_peak.fill(kNone);
     if (count == 0) return out;
@@ -429,6 +534,19 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
     if (!decided || hypotheses[chosen].inseparable) {
         const int separate = seabeds_only_reading(hypotheses, n, count, contender);
         if (separate < 0) {
+            // The mirror reading may still be told apart by the pipes' shape; where the reading it
+            // leaves differs from another only in the seabeds, those stay open (as above).
+            bool seabeds_open = false;
+            const int round = image == nullptr ? -1 : [&] {
+                CrossSections sections{*image, peaks, count, footprints, geometry, settings.min_contrast, {}, {}};
+                return round_pipe_reading(hypotheses, n, count, contender, d, sections, settings, seabeds_open);
+            }();
+            if (round >= 0) {
+                out.other_readings = count_others(round);
+                out.status = seabeds_open ? Attribution::SeabedAmbiguous : Attribution::ResolvedByCrossSection;
+                build_regions(hypotheses[round], peaks, count, d, settings, out);
+                return out;
+            }
             out.status = Attribution::Ambiguous;
             out.unattributed_peaks = count;
             return out;

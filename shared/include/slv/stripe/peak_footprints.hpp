@@ -38,6 +38,9 @@ inline constexpr std::uint8_t kEncloseMargin = 2;  // samples (16 columns) beyon
 void find_peak_footprints(const image::ImageView& image, const RowPeak* peaks, std::uint8_t count,
                           std::uint8_t min_contrast, PeakFootprints& out);
 
+// First and last set sample of peak p's footprint (column / kFootprintStep), or false if it is empty.
+[[nodiscard]] bool footprint_span(const PeakFootprints& f, std::uint8_t p, int& first, int& last);
+
 // True if peak p's footprint extends beyond both ends of peak q's (false without footprints). A
 // raised surface (a pipe) lies between columns where its laser's seabed shows: it can never have
 // its own seabed only in the middle of its columns, as the mirror reading of a converging sensor

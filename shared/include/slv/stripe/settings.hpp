@@ -33,10 +33,19 @@ struct ExtractionSettings {
     // pitch over the distance between the sheets): larger differences are not one seabed. 1..4000 mm.
     std::uint16_t max_seabed_step_mm = 120;
     // A row peak farther than this in front of a laser's seabed is not that laser's pipe. 1..4000 mm.
-    std::uint16_t max_pipe_height_mm = 320;
+    // The envelope's tallest pipe tops stand 300 mm over the seabed under the camera; where a
+    // converging sheet meets it, ahead of or behind the camera, a rising leg on a sloping seabed
+    // under a pitched camera stands up to about 330 mm (slv-envelope --seed 2, rising-leg #47):
+    // 360 keeps a margin. A lower bound (320 until this commit) left such a frame only its mirror.
+    std::uint16_t max_pipe_height_mm = 360;
     // A second attribution of the row peaks to the lasers that explains at least this fraction of
     // what the best one explains makes the frame ambiguous (Q0.8, 1..256; 256: only exact ties).
     std::uint16_t ambiguity_ratio_q8 = 224;
+    // How far a pipe's stripe bulges towards the camera at least, over its half-width (Q8, 1..256,
+    // pipe_cross_section.hpp): readings the hint leaves open are told apart where only one gives
+    // both lasers' pipes this much bulge and every other makes one of them bulge less (a trough).
+    // A pipe seen whole: about 0.5-0.8; a crown buried to a tenth of its diameter: about 0.3.
+    std::uint16_t min_pipe_bulge_q8 = 64;  // 0.25
     // The error a depth hint (the DVL's altitude, or the previous frame's seabed) may have: its
     // tolerance is hint_tolerance_mm plus hint_tolerance_permille of the hinted depth. The hint
     // decides an ambiguous attribution for the reading nearest to it if that one lies within the

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 
+#include "slv/image/image_view.hpp"
 #include "slv/stripe/peak_footprints.hpp"
 #include "slv/stripe/row_peaks.hpp"
 #include "slv/stripe/settings.hpp"
@@ -41,6 +42,10 @@ enum class Attribution : std::uint8_t {
     // raised peak is attributed, the seabeds are not. The extractor keeps the frame only if each
     // laser's pipe is seen whole and clear of both seabed stripes' rows, and emits no seabed centre.
     SeabedAmbiguous,
+    // Several did, and all but one make some laser's pipe a surface that does not bulge towards the
+    // camera: a trough (a converging sensor's mirror reading) or a flat seabed piece
+    // (pipe_cross_section.hpp).
+    ResolvedByCrossSection,
 };
 [[nodiscard]] const char* describe(Attribution attribution);
 
@@ -70,9 +75,10 @@ struct PeakAttribution {
 // Readings whose peaks interleave in rows (the stripes cross in the image) give a laser two bands
 // of rows, if no laser's peaks fall into more than two runs. Readings rows cannot separate (more
 // runs, one peak is both seabeds, a peak either laser could light at one depth) are never used but
-// rival the others: if one wins or ties, the frame is Ambiguous.
+// rival the others: if one wins or ties, the frame is Ambiguous. With the image, readings the hint
+// leaves open are weighed by their pipes' cross-sections (ResolvedByCrossSection).
 [[nodiscard]] PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const PeakFootprints& footprints,
                                               const ExtractionSettings& settings, const SheetGeometry& geometry,
-                                              const DepthHint& hint);
+                                              const DepthHint& hint, const image::ImageView* image = nullptr);
 
 }  // namespace slv::stripe
