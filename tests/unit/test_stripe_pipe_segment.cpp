@@ -312,3 +312,36 @@ TEST_CASE("height_q4: a point's height above the seabed line, to 1/16 mm over th
     CHECK(height_q4(0, 1000) == 0);
     CHECK(height_q4(1000, -1) == 0);
 }
+
+TEST_CASE("where the seabed's laser is open, a seabed stripe that fits no line still lets the pipe stand out",
+          "[stripe][pipe]") {
+    // Seabed pieces that on this sheet slope towards the pipe on both sides (another laser's seabed
+    // read on this sheet, Attribution::SeabedAmbiguous): each one's line puts the other behind it,
+    // the line through both fits neither, so no seabed line is found. A pipe 83 mm high between.
+    auto c = std::make_unique<Case>();
+    for (std::uint16_t u = 0; u <= 399; ++u) c->line(u, u, (675 * 256) - (15 * 256 * u) / 399);
+    c->line(410, 700, 630 * 256);
+    for (std::uint16_t u = 711; u <= 1279; ++u) c->line(u, u, (660 * 256) + (15 * 256 * (u - 711)) / 568);
+    PieceSettings s = settings_for(670);
+    find_pipe_segment(c->centres, 1280, sheet(), s, c->search, c->classes);
+    CHECK_FALSE(c->search.seabed.found);
+    CHECK(c->search.status == StripeStatus::NoPipe);
+    // With the seabed's laser open, the level line at the seabed peak's depth (500 mm): nothing
+    // lies behind it, and the pipe is raised on it.
+    s.seabed_laser_open = true;
+    auto open = std::make_unique<Case>(*c);
+    open->search = PipeSearch{};
+    open->classes = {};
+    find_pipe_segment(open->centres, 1280, sheet(), s, open->search, open->classes);
+    REQUIRE(open->search.status == StripeStatus::PipeFound);
+    CHECK(open->search.segment.first_column == 410);
+    CHECK(open->search.segment.last_column == 700);
+    CHECK(open->classes[500] == ColumnClass::Pipe);
+    // A piece behind that level line: still no line (a seabed has nothing behind it).
+    auto behind = std::make_unique<Case>(*c);
+    behind->search = PipeSearch{};
+    behind->classes = {};
+    behind->line(1270, 1275, 700 * 256);  // 588 mm, too short to be a line of its own
+    find_pipe_segment(behind->centres, 1280, sheet(), s, behind->search, behind->classes);
+    CHECK_FALSE(behind->search.seabed.found);
+}

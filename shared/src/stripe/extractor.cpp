@@ -148,7 +148,7 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
     RowRange behind[2] = {{1, 0}, {1, 0}};  // rows of the pieces behind each laser's seabed line; empty: none
     for (std::uint8_t laser = 0; laser < 2; ++laser) {
         StripeProfile& profile = result_.stripes[laser];
-        extract_stripe(frame, attribution.regions[laser], *geometry_.lasers[laser], profile);
+        extract_stripe(frame, attribution.regions[laser], *geometry_.lasers[laser], profile, seabed_ambiguous);
         columns_behind += pipe_search_.columns_behind_first_line;
         if (seabed_ambiguous) behind[laser] = rows_behind_seabed(pipe_search_, centres_, profile);
         trough = trough || (profile.pipe_segment_known() && segment_nearest_at_ends(pipe_search_, profile.column_class, settings_.min_pipe_height_mm));
@@ -208,7 +208,7 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
 }
 
 void StripeExtractor::extract_stripe(const image::ImageView& frame, const StripeRegion& region,
-                                     const triangulation::CompactSheetTable& sheet, StripeProfile& profile) {
+                                     const triangulation::CompactSheetTable& sheet, StripeProfile& profile, bool seabed_laser_open) {
     profile.status = StripeStatus::NotFound;
     // The pipe search is shared by both lasers: a stripe that stops before it must not report the
     // other laser's columns behind the seabed.
@@ -260,7 +260,7 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
                                        settings_.min_pipe_columns, settings_.seabed_tolerance_mm,
                                        settings_.min_pipe_height_mm, settings_.min_depth_mm,
                                        settings_.max_depth_mm,     region.seabed_depth_mm,
-                                       settings_.max_seabed_step_mm};
+                                       settings_.max_seabed_step_mm, seabed_laser_open};
     find_pipe_segment(centres_, frame.width, sheet, piece_settings, pipe_search_, profile.column_class);
     const StripeStatus found = pipe_search_.status;
     if (found == StripeStatus::PipeFound || found == StripeStatus::PipeAtImageEdge || found == StripeStatus::PipeBeyondRegion) {

@@ -171,8 +171,8 @@ SeabedLine find_seabed(PipeSearch& search, const SeabedLine* own, const PieceSet
             best_score = score;
         }
     };
+    SeabedLine level;
     if (settings.seabed_depth_mm > 0) {
-        SeabedLine level;
         level.found = true;
         level.w0 = static_cast<std::int32_t>((std::int64_t{1} << 24) / settings.seabed_depth_mm);
         consider(level);
@@ -192,7 +192,13 @@ SeabedLine find_seabed(PipeSearch& search, const SeabedLine* own, const PieceSet
             consider(through);
         }
     }
-    if (!best.found || best_score <= 0) return SeabedLine{};
+    if (!best.found || best_score <= 0) {
+        if (!settings.seabed_laser_open || !level.found) return SeabedLine{};
+        for (std::uint8_t i = 0; i < search.piece_count; ++i) {
+            if (fit_of(search.pieces[i], own[i], level, tol) == Fit::Behind) return SeabedLine{};
+        }
+        return level;  // PieceSettings::seabed_laser_open: not refitted (no piece is on it)
+    }
     for (int pass = 0; pass < 2; ++pass) {
         Sums sums;
         for (std::uint8_t i = 0; i < search.piece_count; ++i) {

@@ -42,7 +42,7 @@ public:
 
 private:
     void extract_stripe(const image::ImageView& frame, const StripeRegion& region,
-                        const triangulation::CompactSheetTable& sheet, StripeProfile& profile);
+                        const triangulation::CompactSheetTable& sheet, StripeProfile& profile, bool seabed_laser_open);
     [[nodiscard]] DepthHint current_hint() const;
     void summarise();
 

@@ -48,6 +48,12 @@ struct PieceSettings {
     // A seabed line candidate more than this in front of the seabed peak's depth is the raised
     // surface the attribution told from the seabed (a wide pipe's top), not the seabed.
     std::uint16_t max_seabed_step_mm = 120;
+    // The seabed peak's laser is not known (Attribution::SeabedAmbiguous): the seabed stripe in
+    // this laser's rows may be the other laser's, which on this sheet fits no line. Where no line
+    // fits, the level line at seabed_depth_mm is taken if no piece lies behind it, so that the
+    // pipe still stands out (the extractor keeps the frame only if the pipe is seen whole and
+    // clear of the seabeds, and drops the seabed centres).
+    bool seabed_laser_open = false;
 };
 
 inline constexpr std::uint8_t kMaxPieces = 64;
