@@ -46,12 +46,12 @@ void find_peak_footprints(const image::ImageView& image, const RowPeak* peaks, s
 // its own seabed only in the middle of its columns, as the mirror reading of a converging sensor
 // would have it (seabed and pipe swapped).
 [[nodiscard]] inline bool footprint_encloses(const PeakFootprints& f, std::uint8_t p, std::uint8_t q) {
-    return f.valid && ((f.encloses[p] >> q) & 1U) != 0;
+    return f.valid && ((std::uint32_t{f.encloses[p]} >> q) & 1U) != 0;
 }
 
 // True if peaks p and q share more than half of the smaller footprint's columns (false without footprints).
 [[nodiscard]] inline bool footprints_overlap(const PeakFootprints& f, std::uint8_t p, std::uint8_t q) {
-    return f.valid && ((f.overlaps[p] >> q) & 1U) != 0;
+    return f.valid && ((std::uint32_t{f.overlaps[p]} >> q) & 1U) != 0;
 }
 
 }  // namespace slv::stripe
