@@ -110,6 +110,15 @@ void copy_truth(stripe::StripeProfile& profile, const FrameTruth& truth, std::si
     profile.status = stripe::StripeStatus::PipeFound;
 }
 
+// The converging sweeps run with or without the modelled DVL hint, summed over all frames.
+SweepSummary converging_run(const std::vector<Sweep>& sweeps, bool dvl_hint, std::size_t frames) {
+    RunOptions options;
+    options.dvl_hint = dvl_hint;
+    const std::vector<FrameRecord> records = run_sweeps(sweeps, options);
+    REQUIRE(records.size() == frames);
+    return total(summarise(records), Mounting::Converging);
+}
+
 features::ImagePointQ8 q8(double u, double v) {
     return {static_cast<std::int32_t>(std::lround(u * 256.0)), static_cast<std::int32_t>(std::lround(v * 256.0))};
 }
@@ -355,11 +364,7 @@ TEST_CASE("envelope: converging sheets around their crossing never put a centre 
         sweeps.push_back(build_sweep(d, Mounting::Converging, options));
     }
     for (const bool dvl_hint : {false, true}) {
-        RunOptions options;
-        options.dvl_hint = dvl_hint;
-        const std::vector<FrameRecord> records = run_sweeps(sweeps, options);
-        REQUIRE(records.size() == 18);
-        const SweepSummary all = total(summarise(records), Mounting::Converging);
+        const SweepSummary all = converging_run(sweeps, dvl_hint, 18);
         INFO((dvl_hint ? "with" : "without") << " the DVL hint");
         CHECK(all.clean.wrong_sheet == 0);
         CHECK(all.noisy.wrong_sheet == 0);
@@ -384,11 +389,7 @@ TEST_CASE("envelope: the seed-2 frames that used the wrong sheet at 0d05b01 do n
         sweeps.push_back(std::move(s));
     }
     for (const bool dvl_hint : {false, true}) {
-        RunOptions options;
-        options.dvl_hint = dvl_hint;
-        const std::vector<FrameRecord> records = run_sweeps(sweeps, options);
-        REQUIRE(records.size() == 3);
-        const SweepSummary all = total(summarise(records), Mounting::Converging);
+        const SweepSummary all = converging_run(sweeps, dvl_hint, 3);
         INFO((dvl_hint ? "with" : "without") << " the DVL hint");
         CHECK(all.clean.wrong_sheet == 0);
         CHECK(all.noisy.wrong_sheet == 0);
