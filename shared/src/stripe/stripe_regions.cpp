@@ -262,19 +262,27 @@ int seabeds_only_reading(const Hypothesis* hypotheses, int n, std::uint8_t count
     return traded == 1 ? separate : -1;
 }
 
-// The nearest raised peak of each laser in h (build_regions' pipe peak), or false if a laser has none.
+// The laser's pipe peak in h: its peak nearest on its sheet, nearer than its seabed; -1 if it has
+// none (or no seabed).
+int nearest_raised_peak(const Hypothesis& h, const PeakDepths& d, std::uint8_t count, int laser) {
+    const std::int8_t seabed = h.seabed[laser];
+    if (seabed == kNone) return -1;
+    std::int32_t nearest = d.mm[laser][seabed];
+    int found = -1;
+    for (std::uint8_t p = 0; p < count; ++p) {
+        if (h.laser_of_peak[p] != laser || p == seabed || d.mm[laser][p] >= nearest) continue;
+        nearest = d.mm[laser][p];
+        found = p;
+    }
+    return found;
+}
+
+// Both lasers' pipe peaks in h, or false if a laser has none.
 bool pipe_peaks(const Hypothesis& h, const PeakDepths& d, std::uint8_t count, std::uint8_t out[2]) {
     for (int laser = 0; laser < 2; ++laser) {
-        if (h.seabed[laser] == kNone) return false;
-        std::int32_t nearest = d.mm[laser][h.seabed[laser]];
-        int found = -1;
-        for (std::uint8_t p = 0; p < count; ++p) {
-            if (h.laser_of_peak[p] != laser || p == h.seabed[laser] || d.mm[laser][p] >= nearest) continue;
-            nearest = d.mm[laser][p];
-            found = p;
-        }
-        if (found < 0) return false;
-        out[laser] = static_cast<std::uint8_t>(found);
+        const int p = nearest_raised_peak(h, d, count, laser);
+        if (p < 0) return false;
+        out[laser] = static_cast<std::uint8_t>(p);
     }
     return true;
 }
@@ -425,13 +433,9 @@ void build_regions(const Hypothesis& h, const RowPeak* peaks, std::uint8_t count
         r.found = true;
         r.seabed_peak_row = peaks[seabed].row;
         r.seabed_depth_mm = d.mm[laser][seabed];
-        std::int32_t nearest = r.seabed_depth_mm;
-        for (std::uint8_t p = 0; p < count; ++p) {
-            if (h.laser_of_peak[p] != laser || p == seabed || d.mm[laser][p] >= nearest) continue;
-            nearest = d.mm[laser][p];
-            r.has_pipe_peak = true;
-            r.pipe_peak_row = peaks[p].row;
-        }
+        const int pipe = nearest_raised_peak(h, d, count, laser);
+        r.has_pipe_peak = pipe >= 0;
+        r.pipe_peak_row = pipe >= 0 ? peaks[pipe].row : 0;
         for (int i = 0; i < run_count; ++i) {
             if (runs[i].laser != laser || r.band_count == kMaxRegionBands) continue;  // runs_at_most: <= 2
             r.bands[r.band_count++] = RowRange{static_cast<std::uint16_t>(runs[i].top), static_cast<std::uint16_t>(runs[i].bottom)};
