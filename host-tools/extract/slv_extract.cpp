@@ -117,6 +117,9 @@ void print_result(const stripe::FrameResult& r, double milliseconds) {
     if (r.unattributed_peaks > 0 || r.contested_peaks > 0) {
         std::printf(" (%u peaks no laser explains, %u either could claim: dropped)", r.unattributed_peaks, r.contested_peaks);
     }
+    if (r.refusal != stripe::ReadingRefusal::None) {
+        std::printf("\n    the reading (%s) was refused: %s", stripe::describe(r.refused_attribution), stripe::describe(r.refusal));
+    }
     std::printf("\n");
     for (int laser = 0; laser < 2; ++laser) {
         const stripe::StripeProfile& s = r.stripes[static_cast<std::size_t>(laser)];
@@ -146,6 +149,9 @@ void print_result(const stripe::FrameResult& r, double milliseconds) {
         if (s.columns_off_sheet > 0 || s.pieces_behind_seabed > 0) {
             std::printf("; dropped: %u centres off this sheet, %u pieces behind the seabed", s.columns_off_sheet,
                         s.pieces_behind_seabed);
+        }
+        if (s.columns_in_open_seabeds > 0) {
+            std::printf("; dropped: %u raised centres in the open seabeds' rows", s.columns_in_open_seabeds);
         }
         if (s.pipe_segment_known()) {
             std::printf("; pipe segment columns %u-%u (ends: %s, %s)", s.pipe.first_column, s.pipe.last_column,

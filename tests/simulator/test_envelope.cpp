@@ -395,3 +395,44 @@ TEST_CASE("envelope: the seed-2 frames that used the wrong sheet at 0d05b01 do n
         CHECK(all.noisy.wrong_sheet == 0);
     }
 }
+
+// Seed 2's free span #23 (camera 668 mm above the seabed, near the sheets' crossing; the pipe's top
+// 194 mm over it): one row peak is both lasers' seabed, read with the seabed left open. Towards one
+// image edge the two seabed stripes part, and on laser 2's sheet laser 1's is a raised piece: before
+// those pieces were dropped, 104 (clean) and 20 (noisy) of its centres were laser 1's light.
+TEST_CASE("envelope: a seabed at the crossing whose two stripes part puts no centre on the wrong sheet", "[sim][envelope-safety]") {
+    SweepOptions seed2;
+    seed2.seed = 2;
+    Sweep s = build_sweep(*find_sweep("free-span"), Mounting::Converging, seed2);
+    REQUIRE(s.cases.size() > 23);
+    s.cases = {s.cases[23]};
+    const SweepSummary all = converging_run({s}, false, 1);
+    CHECK(all.clean.wrong_sheet == 0);
+    CHECK(all.noisy.wrong_sheet == 0);
+    CHECK(all.clean.expected_found == 1);
+    CHECK(all.noisy.expected_found == 1);
+}
+
+// Seed 1's frames that the seabeds-open pipe search in front of the other seabed peak finds
+// (diameter #58 and #59: 187 and 190 mm pipes in front of the sheets' crossing on a seabed behind
+// it; rising-leg #45): each laser's flank runs on behind the other laser's seabed stripe to the
+// pipe's silhouette. Before, all three were refused ("pipe not seen whole clear of the seabeds").
+TEST_CASE("envelope: wide pipes in front of the crossing whose flanks pass the other laser's seabed are found",
+          "[sim][envelope-safety]") {
+    std::vector<Sweep> sweeps;
+    for (const auto& [name, indices] : {std::pair{"diameter", std::vector<int>{58, 59}}, std::pair{"rising-leg", std::vector<int>{45}}}) {
+        Sweep s = build_sweep(*find_sweep(name), Mounting::Converging, SweepOptions{});
+        std::vector<decltype(s.cases)::value_type> kept;
+        for (const int index : indices) {
+            REQUIRE(static_cast<int>(s.cases.size()) > index);
+            kept.push_back(s.cases[static_cast<std::size_t>(index)]);
+        }
+        s.cases = kept;
+        sweeps.push_back(std::move(s));
+    }
+    const SweepSummary all = converging_run(sweeps, false, 3);
+    CHECK(all.clean.wrong_sheet == 0);
+    CHECK(all.noisy.wrong_sheet == 0);
+    CHECK(all.clean.expected_found == 3);
+    CHECK(all.noisy.expected_found == 3);
+}

@@ -265,6 +265,38 @@ TEST_CASE("converging sheets: stripes that cross in the image are extracted in t
     extractor.set_seabed_hint(0);
 }
 
+namespace {
+
+// Every centre the frame emits for each laser lies on its own laser's row over the painted round
+// pipe (within 1 px), and at least `min_pipe_centres` of each laser's are on the pipe. With
+// pipe_only, the frame may emit no other centre (the seabed left open, or another laser's light).
+void check_own_sheet(const FrameResult& r, const slv::test::RoundPipeScene& scene, bool pipe_only, int min_pipe_centres) {
+    for (int laser = 0; laser < 2; ++laser) {
+        const StripeProfile& p = r.stripes[static_cast<std::size_t>(laser)];
+        INFO("laser " << laser + 1);
+        int checked = 0;
+        for (std::uint16_t u = 0; u < 1280; ++u) {
+            if (p.column_class[u] == ColumnClass::None) continue;
+            INFO("column " << u);
+            if (pipe_only) REQUIRE(p.column_class[u] == ColumnClass::Pipe);
+            if (p.column_class[u] != ColumnClass::Pipe) continue;
+            const std::int32_t z_q8 = slv::test::round_pipe_depth_q8(scene, u);
+            REQUIRE(z_q8 > 0);
+            REQUIRE(std::abs(p.centre_v_q8[u] - slv::test::converging_row_q8(laser, z_q8)) <= 256);
+            ++checked;
+        }
+        CHECK(checked > min_pipe_centres);
+    }
+}
+
+const FrameResult& extract_round_pipe(StripeExtractor& extractor, const slv::test::FramePainter& f,
+                                      const ExtractionSettings& s = slv::test::converging_test_geometry().settings()) {
+    REQUIRE(extractor.configure(s, slv::test::converging_test_geometry().geometry()).ok);
+    return extractor.extract(f.view());
+}
+
+}  // namespace
+
 TEST_CASE("converging sheets: a round pipe's mirror reading is a trough, so the frame is read without a hint",
           "[stripe][extractor]") {
     // Seabed 574 mm under the pipe, sloping by 40 mm over the image's width (its stripes slant by
@@ -303,4 +335,89 @@ TEST_CASE("converging sheets: a round pipe's mirror reading is a trough, so the 
     const FrameResult& no_cue = extractor.extract(f.view());
     CHECK(describe(no_cue.attribution) == std::string(describe(Attribution::Ambiguous)));
     CHECK(no_cue.status == FrameStatus::StripesAmbiguous);
+}
+
+TEST_CASE("converging sheets: a seabed at the sheets' crossing is both lasers' stripe; the pipes are read, the seabed is not",
+          "[stripe][extractor]") {
+    // Seabed at 665 mm, where the sheets cross: both seabed stripes on row 512. A pipe of radius
+    // 50 mm with its top at 520 mm: laser 1 at row 415, laser 2 at 608. No other reading fits (the
+    // seabeds swapped with a pipe step by 145 mm), so the frame is read without a hint; the seabed's
+    // centres are left out (either laser's), every pipe centre is its own laser's.
+    slv::test::RoundPipeScene scene;
+    scene.seabed_mm = 665;
+    scene.top_mm = 520;
+    scene.radius_mm = 50;
+    static StripeExtractor extractor;
+    const FrameResult& r = extract_round_pipe(extractor, slv::test::round_pipe_frame(scene));
+    INFO(describe(r.refusal));
+    REQUIRE(r.attribution == Attribution::SeabedAmbiguous);
+    REQUIRE(r.status == FrameStatus::FeaturesFound);
+    CHECK(r.refusal == ReadingRefusal::None);
+    check_own_sheet(r, scene, true, 300);
+}
+
+TEST_CASE("converging sheets: where the seabed at the crossing slopes, the two seabed stripes part and neither is a pipe",
+          "[stripe][extractor]") {
+    // As above, the seabed sloping by 12 mm over 1000 columns: at the image's edges it lies 8 mm
+    // off the crossing, and the lasers' seabed stripes there lie up to 9 rows apart. On one sheet
+    // the other laser's seabed stripe is a step (the envelope's seed-2 free span #23 has it raised,
+    // "[envelope-safety]"). Every centre emitted is its own laser's, and no seabed centre.
+    slv::test::RoundPipeScene scene;
+    scene.seabed_mm = 665;
+    scene.top_mm = 520;
+    scene.radius_mm = 50;
+    scene.seabed_slope_mm_per_1000_columns = 12;
+    static StripeExtractor extractor;
+    const FrameResult& r = extract_round_pipe(extractor, slv::test::round_pipe_frame(scene));
+    INFO(describe(r.refusal));
+    REQUIRE(r.attribution == Attribution::SeabedAmbiguous);
+    REQUIRE(r.status == FrameStatus::FeaturesFound);
+    check_own_sheet(r, scene, true, 300);
+}
+
+TEST_CASE("converging sheets: a pipe just behind the sheets' crossing is not read as the stripes crossing in front of it",
+          "[stripe][extractor]") {
+    // Seabed at 740 mm, a pipe of radius 40 mm with its top at 680 mm, just behind the crossing at
+    // 665 mm: laser 1 on the pipe's top at row 520, laser 2 at 503, the seabeds at 547 and 476.
+    // Each pipe peak is also the other laser's at about 650 mm, in front of the crossing: that way
+    // of sharing them out interleaves the lasers' rows (the stripes would cross), and it makes both
+    // pipes troughs. The cross-sections decide; without them (no bulge is enough) it is ambiguous.
+    slv::test::RoundPipeScene scene;
+    scene.seabed_mm = 740;
+    scene.top_mm = 680;
+    scene.radius_mm = 40;
+    const slv::test::FramePainter f = slv::test::round_pipe_frame(scene);
+    static StripeExtractor extractor;
+    ExtractionSettings s = slv::test::converging_test_geometry().settings();
+    const FrameResult& r = extract_round_pipe(extractor, f, s);
+    INFO(describe(r.attribution) << "; " << describe(r.refusal));
+    REQUIRE(r.attribution == Attribution::ResolvedByCrossSection);
+    REQUIRE(r.status == FrameStatus::FeaturesFound);
+    check_own_sheet(r, scene, false, 200);
+    s.min_pipe_bulge_q8 = 256;
+    CHECK(extract_round_pipe(extractor, f, s).status == FrameStatus::StripesAmbiguous);
+}
+
+TEST_CASE("converging sheets: with the hint, a wide pipe whose flanks cross the other laser's band leaves the seabeds open",
+          "[stripe][extractor]") {
+    // Seabed at 748 mm behind the crossing (laser 2 at row 473, laser 1 at 550), a pipe of radius
+    // 93 mm with its top at 562 mm in front of it (laser 1 at 448, laser 2 at 575): the stripes cross
+    // in the image. The DVL's 748 mm takes the reading whose rows interleave, but laser 1's flank
+    // runs from 448 down past the band edge at row 460 towards its widest point (row 505): bands
+    // cannot hold it. The reading with the seabeds traded parts the rows: the pipe is read in it
+    // with the seabeds open, as without the hint.
+    slv::test::RoundPipeScene scene;
+    scene.seabed_mm = 748;
+    scene.top_mm = 562;
+    scene.radius_mm = 93;
+    const slv::test::FramePainter f = slv::test::round_pipe_frame(scene);
+    static StripeExtractor extractor;
+    REQUIRE(extractor.configure(slv::test::converging_test_geometry().settings(), slv::test::converging_test_geometry().geometry()).ok);
+    extractor.set_seabed_hint(748);
+    const FrameResult& r = extractor.extract(f.view());
+    INFO(describe(r.attribution) << "; " << describe(r.refused_attribution) << ": " << describe(r.refusal));
+    REQUIRE(r.attribution == Attribution::SeabedAmbiguous);
+    REQUIRE(r.status == FrameStatus::FeaturesFound);
+    check_own_sheet(r, scene, true, 300);
+    extractor.set_seabed_hint(0);
 }

@@ -345,3 +345,37 @@ TEST_CASE("where the seabed's laser is open, a seabed stripe that fits no line s
     find_pipe_segment(behind->centres, 1280, sheet(), s, behind->search, behind->classes);
     CHECK_FALSE(behind->search.seabed.found);
 }
+
+TEST_CASE("searched in front of the other seabed peak, the other laser's seabed stripe stays seabed, the pipe's arc is raised",
+          "[stripe][pipe]") {
+    // The seabeds' lasers are open and the seabed taken first was the other laser's stripe, read on
+    // this sheet at row 630 (417 mm) on both sides of a pipe; the other seabed peak is at 500 mm
+    // (row 670). The pipe's arc: its top at row 600, its ends down at row 640, behind that stripe.
+    auto c = std::make_unique<Case>();
+    c->line(0, 399, 630 * 256);
+    c->line(711, 1279, 630 * 256);
+    for (std::uint16_t u = 410; u <= 700; ++u) {
+        const std::int32_t x = u - 555;  // -145..145
+        c->line(u, u, 600 * 256 + (40 * 256 * x * x) / (145 * 145));
+    }
+    PieceSettings s = settings_for(670);
+    s.seabed_laser_open = true;
+    s.seabed_level_only = true;
+    // Told the first line (the other stripe), its pieces are seabed and the arc is the pipe, though
+    // its own fitted line and its mean lie near that line; the seabed is the level line at 500 mm.
+    SeabedLine other;
+    other.found = true;
+    other.w0 = static_cast<std::int32_t>((std::int64_t{1} << 24) * (870 - 630) / 100000);
+    s.other_stripe = other;
+    auto told = std::make_unique<Case>(*c);
+    told->search = PipeSearch{};
+    told->classes = {};
+    find_pipe_segment(told->centres, 1280, sheet(), s, told->search, told->classes);
+    REQUIRE(told->search.status == StripeStatus::PipeFound);
+    CHECK(told->search.segment.first_column == 410);
+    CHECK(told->search.segment.last_column == 700);
+    CHECK(told->classes[100] == ColumnClass::Seabed);
+    CHECK(told->classes[1000] == ColumnClass::Seabed);
+    CHECK(told->classes[420] == ColumnClass::Pipe);  // row 635, behind the other stripe
+    CHECK(told->search.seabed.w0 == (1 << 24) / 500);  // not refitted
+}

@@ -408,13 +408,49 @@ TEST_CASE("converging mounting: stripes that cross in the image get two bands of
 
 TEST_CASE("converging mounting: a seabed at the sheets' crossing is both lasers' stripe, not attributed", "[stripe][eq4]") {
     // Seabed at 664 mm: both stripes on row 512; a pipe top at 580 mm: laser 1 at 461, laser 2 at
-    // 562. Rows cannot split the seabed stripe; the reading with seabeds on 461 and 562 (about
-    // 790 mm) and the true seabed as a raised surface must not win either.
+    // 562. Rows cannot split the seabed stripe. The reading with seabeds on 461 and 562 (about
+    // 790 mm) and the true seabed as a raised surface must not win. Nor may the readings that give
+    // one laser a seabed only on the pipe's columns (461 at 580 mm, or 562) and the other the
+    // seabed around it: they leave the first laser's light on the outer columns unexplained.
     const std::vector<ScenePeak> scene{{461, 500, 799}, {512, 0, 499, 800, 1279, 4000}, {562, 500, 799}};
-    const auto a = attribute_scene(scene);
-    CHECK(a.status == Attribution::Ambiguous);
-    CHECK(attribute_scene(scene, hint_at(664)).status == Attribution::Ambiguous);
-    CHECK(attribute_scene(scene, hint_at(790)).status == Attribution::Ambiguous);
+    for (const DepthHint hint : {DepthHint{}, hint_at(664), hint_at(790)}) {
+        const auto a = attribute_scene(scene, hint);
+        REQUIRE(a.status == Attribution::SeabedAmbiguous);
+        CHECK(a.laser_of_peak[0] == 0);
+        CHECK(a.laser_of_peak[1] == -1);  // both lasers': left to neither
+        CHECK(a.laser_of_peak[2] == 1);
+        CHECK(a.regions[0].pipe_peak_row == 461);
+        CHECK(a.regions[1].pipe_peak_row == 562);
+    }
+}
+
+TEST_CASE("converging mounting: a seabed at the sheets' crossing no other reading rivals leaves only the seabed open",
+          "[stripe][eq4]") {
+    // Seabed at 664 mm: both stripes on row 512; a free span's top at 500 mm: laser 1 at row 396,
+    // laser 2 at 627. Seabeds on 396 and 512 (500 and 663 mm) step by more than max_seabed_step_mm,
+    // so no other reading fits: the pipes are attributed, the seabed is both lasers' and neither's.
+    const std::vector<ScenePeak> scene{{396, 500, 799}, {512, 0, 499, 800, 1279, 4000}, {627, 500, 799}};
+    for (const DepthHint hint : {DepthHint{}, hint_at(664)}) {
+        const auto a = attribute_scene(scene, hint);
+        REQUIRE(a.status == Attribution::SeabedAmbiguous);
+        CHECK(a.laser_of_peak[0] == 0);
+        CHECK(a.laser_of_peak[1] == -1);
+        CHECK(a.laser_of_peak[2] == 1);
+        CHECK(a.unattributed_peaks == 0);
+        for (int laser = 0; laser < 2; ++laser) {
+            const StripeRegion& r = a.regions[static_cast<std::size_t>(laser)];
+            INFO("laser " << laser + 1);
+            REQUIRE(r.found);
+            CHECK(r.seabed_peak_row == 512);
+            REQUIRE(r.has_pipe_peak);
+            CHECK(r.pipe_peak_row == (laser == 0 ? 396 : 627));
+            // Each region holds its pipe's rows and the shared seabed's, never the other pipe's.
+            CHECK(r.band_count == 1);
+            CHECK(r.rows.top <= (laser == 0 ? 396 - 40 : 512 - 40));
+            CHECK(r.rows.bottom >= (laser == 0 ? 512 + 40 : 627 + 40));
+            CHECK((laser == 0 ? r.rows.bottom < 627 - 40 : r.rows.top > 396 + 40));
+        }
+    }
 }
 
 TEST_CASE("converging mounting: two pipe peaks either laser could light near the crossing are not shared out by rows",

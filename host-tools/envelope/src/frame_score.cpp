@@ -31,6 +31,8 @@ std::optional<double> LateralPosition::lateral_mm(const std::array<Eigen::Vector
 ImageScore score_image(const stripe::FrameResult& result, const FrameTruth& truth, const LateralPosition* lateral) {
     ImageScore score;
     score.status = result.status;
+    score.attribution = result.attribution;
+    score.refusal = result.refusal;
     for (std::size_t l = 0; l < 2; ++l) {
         score.lasers[l] = evaluation::score_stripe(result.stripes[l], truth.rows[l], truth.rows[1 - l]);
     }

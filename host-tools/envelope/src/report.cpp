@@ -96,7 +96,8 @@ nlohmann::json image_score_json(const ImageScore& s) {
         lasers.push_back({{"truth_columns", l.visible}, {"found", l.found}, {"far", l.far}, {"wrong_sheet", l.wrong_sheet},
                           {"rms_px", l.rms()}});
     }
-    nlohmann::json j = {{"status", stripe::describe(s.status)}, {"lasers", lasers}};
+    nlohmann::json j = {{"status", stripe::describe(s.status)}, {"attribution", stripe::describe(s.attribution)}, {"lasers", lasers}};
+    if (s.refusal != stripe::ReadingRefusal::None) j["refusal"] = stripe::describe(s.refusal);
     if (s.boundary) {
         j["boundary_error_columns"] = s.boundary->error_columns;
         if (s.boundary->lateral_effect_mm) j["lateral_effect_mm"] = *s.boundary->lateral_effect_mm;

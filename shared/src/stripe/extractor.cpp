@@ -38,17 +38,69 @@ RowRange seabed_rows(const std::array<StripeProfile, 2>& stripes, std::int32_t m
     return span.range(margin);
 }
 
+// Columns either side of a pipe centre searched for a seabed centre near its row: the seabed
+// stripe ends at the pipe's silhouette (or its shadow), a few columns from the flank's end.
+constexpr std::int32_t kSeabedNeighbourColumns = 4;
+
+// True if a seabed centre of either stripe lies within `margin` rows of row v in the columns
+// around u (a pipe centre there could be that seabed stripe's light). A raised centre off a
+// stripe's pipe segment counts as a seabed's: the other laser's seabed stripe is a step on a sheet.
+bool near_seabed_stripe(const std::array<StripeProfile, 2>& stripes, std::int32_t u, std::int32_t v, std::int32_t margin) {
+    for (const StripeProfile& s : stripes) {
+        const bool segment = s.pipe_segment_known();
+        const auto seabed_light = [&](std::int32_t c) {
+            const ColumnClass k = s.column_class[static_cast<std::size_t>(c)];
+            return k == ColumnClass::Seabed ||
+                   (k == ColumnClass::Pipe && (!segment || c < s.pipe.first_column || c > s.pipe.last_column));
+        };
+        const std::int32_t first = u - kSeabedNeighbourColumns < 0 ? 0 : u - kSeabedNeighbourColumns;
+        const std::int32_t last = u + kSeabedNeighbourColumns >= static_cast<std::int32_t>(s.column_class.size())
+                                      ? static_cast<std::int32_t>(s.column_class.size()) - 1
+                                      : u + kSeabedNeighbourColumns;
+        for (std::int32_t c = first; c <= last; ++c) {
+            if (!seabed_light(c)) continue;
+            const std::int32_t d = (s.centre_v_q8[static_cast<std::size_t>(c)] >> 8) - v;
+            if (d >= -margin && d <= margin) return true;
+        }
+    }
+    return false;
+}
+
 // The pipe is the same whichever laser each seabed is if its segment is whole (both ends where its
 // stripe fades, not at a seabed line or a region's edge, which move with the seabeds) and no
-// centre of it, boundary points included, lies in the seabeds' rows.
-bool pipe_clear_of_seabeds(const StripeProfile& profile, RowRange seabeds) {
+// centre of it, boundary points included, lies near either seabed stripe: in the seabeds' rows
+// (`seabeds`), a pipe centre must have no seabed centre within `margin` rows in the columns around
+// it. (A pipe in front of the sheets' crossing on a seabed behind it runs down between the two
+// seabed stripes' rows in the columns the seabeds leave.)
+bool pipe_clear_of_seabeds(const StripeProfile& profile, const std::array<StripeProfile, 2>& stripes, RowRange seabeds,
+                           std::int32_t margin) {
     if (profile.status != StripeStatus::PipeFound) return false;
     if (profile.pipe_end_stop[0] != PipeEndStop::Faded || profile.pipe_end_stop[1] != PipeEndStop::Faded) return false;
-    const auto clear = [&](std::int32_t v_q8) { return (v_q8 >> 8) < seabeds.top || (v_q8 >> 8) > seabeds.bottom; };
+    const auto clear = [&](std::int32_t u, std::int32_t v_q8) {
+        const std::int32_t v = v_q8 >> 8;
+        return v < seabeds.top || v > seabeds.bottom || !near_seabed_stripe(stripes, u, v, margin);
+    };
     for (std::uint32_t u = profile.pipe.first_column; u <= profile.pipe.last_column; ++u) {
-        if (profile.column_class[u] == ColumnClass::Pipe && !clear(profile.centre_v_q8[u])) return false;
+        if (profile.column_class[u] == ColumnClass::Pipe && !clear(static_cast<std::int32_t>(u), profile.centre_v_q8[u])) return false;
     }
-    return clear(profile.pipe.first_v_q8) && clear(profile.pipe.last_v_q8);
+    return clear(profile.pipe.first_column, profile.pipe.first_v_q8) && clear(profile.pipe.last_column, profile.pipe.last_v_q8);
+}
+
+// Attribution::SeabedAmbiguous: a raised piece off the pipe segment in the seabeds' rows is a
+// stripe of either seabed (the two stripes part where the sensor rolls or the seabed slopes, and
+// the other laser's one is a step on this sheet): its centres are dropped and counted.
+void drop_raised_in_seabed_rows(StripeProfile& profile, RowRange seabeds) {
+    const bool segment = profile.pipe_segment_known();
+    for (std::uint32_t u = 0; u < profile.column_class.size(); ++u) {
+        if (profile.column_class[u] != ColumnClass::Pipe) continue;
+        if (segment && u >= profile.pipe.first_column && u <= profile.pipe.last_column) continue;
+        const std::int32_t row = profile.centre_v_q8[u] >> 8;
+        if (row < seabeds.top || row > seabeds.bottom) continue;
+        profile.column_class[u] = ColumnClass::None;
+        profile.centre_v_q8[u] = 0;
+        profile.peak[u] = 0;
+        ++profile.columns_in_open_seabeds;  // <= 1280
+    }
 }
 
 // Rows of the centres of the pieces behind the seabed line; empty (top > bottom) if there are none.
@@ -171,7 +223,13 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
     bool pipes_clear = true;
     if (seabed_ambiguous) {
         const RowRange seabeds = seabed_rows(result_.stripes, std::int32_t{EndSettings{}.search_rows} + EndSettings{}.centre_rows);
-        pipes_clear = pipe_clear_of_seabeds(result_.stripes[0], seabeds) && pipe_clear_of_seabeds(result_.stripes[1], seabeds);
+        // A centre is the gray-gravity centre of the rows within centre_rows of its peak: a seabed
+        // stripe (about 3 rows thick) more than centre_rows + 2 rows away does not reach into it.
+        const std::int32_t near_rows = std::int32_t{EndSettings{}.centre_rows} + 2;
+        pipes_clear = pipe_clear_of_seabeds(result_.stripes[0], result_.stripes, seabeds, near_rows) &&
+                      pipe_clear_of_seabeds(result_.stripes[1], result_.stripes, seabeds, near_rows);
+        drop_raised_in_seabed_rows(result_.stripes[0], seabeds);
+        drop_raised_in_seabed_rows(result_.stripes[1], seabeds);
         const auto inside = [&](RowRange r) { return r.top > r.bottom || (r.top >= seabeds.top && r.bottom <= seabeds.bottom); };
         behind_refutes = !inside(behind[0]) || !inside(behind[1]);
     }
@@ -185,6 +243,12 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
                                result_.stripes[1].status == StripeStatus::PipeBeyondRegion);
     if ((chosen_between || result_.attribution == Attribution::Unique || seabed_ambiguous) &&
         (behind_refutes || trough || !bands_hold || !pipes_clear || choice_refuted)) {
+        result_.refused_attribution = result_.attribution;
+        result_.refusal = behind_refutes ? ReadingRefusal::StripeBehindSeabed
+                          : trough       ? ReadingRefusal::TroughPipe
+                          : !bands_hold  ? ReadingRefusal::BandsCrossed
+                          : !pipes_clear ? ReadingRefusal::PipeInSeabedRows
+                                         : ReadingRefusal::ChosenPipeOutside;
         result_.attribution = Attribution::Ambiguous;
         result_.stripes[0] = StripeProfile{};
         result_.stripes[1] = StripeProfile{};
@@ -262,6 +326,40 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
                                        settings_.max_depth_mm,     region.seabed_depth_mm,
                                        settings_.max_seabed_step_mm, seabed_laser_open};
     find_pipe_segment(centres_, frame.width, sheet, piece_settings, pipe_search_, profile.column_class);
+    find_pipe_ends(frame, region, sheet, seabed_laser_open, profile);
+    // Seabeds open: the other seabed peak may be this laser's seabed. Where it lies farther on this
+    // sheet and the pipe was not seen whole in front of the seabed taken (a pipe in front of the
+    // sheets' crossing, its flank running on behind the other laser's seabed stripe towards its
+    // own), the pipe is searched again in front of that one.
+    const bool whole = pipe_search_.status == StripeStatus::PipeFound && profile.pipe_end_stop[0] == PipeEndStop::Faded &&
+                       profile.pipe_end_stop[1] == PipeEndStop::Faded;
+    if (seabed_laser_open && !whole &&
+        region.other_seabed_depth_mm > region.seabed_depth_mm + std::int32_t{settings_.min_pipe_height_mm}) {
+        PieceSettings farther = piece_settings;
+        farther.seabed_depth_mm = region.other_seabed_depth_mm;
+        farther.seabed_level_only = true;
+        farther.other_stripe = pipe_search_.seabed;
+        find_pipe_segment(centres_, frame.width, sheet, farther, pipe_search_, profile.column_class);
+        find_pipe_ends(frame, region, sheet, seabed_laser_open, profile);
+    }
+    profile.pipe = pipe_search_.segment;
+    profile.columns_off_sheet = pipe_search_.columns_off_sheet;
+    profile.pieces_behind_seabed = pipe_search_.pieces_behind_seabed;
+    std::uint16_t valid = 0;
+    for (std::uint16_t u = 0; u < frame.width; ++u) {
+        const bool is_valid = profile.column_class[u] != ColumnClass::None;
+        profile.centre_v_q8[u] = is_valid ? centres_.v_q8[u] : 0;
+        profile.peak[u] = is_valid ? centres_.peak[u] : 0;
+        valid = static_cast<std::uint16_t>(valid + (is_valid ? 1 : 0));
+    }
+    profile.valid_columns = valid;
+    profile.status = valid == 0 ? StripeStatus::NotFound : pipe_search_.status;
+}
+
+void StripeExtractor::find_pipe_ends(const image::ImageView& frame, const StripeRegion& region,
+                                     const triangulation::CompactSheetTable& sheet, bool seabed_laser_open, StripeProfile& profile) {
+    profile.pipe_end_added = {};
+    profile.pipe_end_stop = {};
     const StripeStatus found = pipe_search_.status;
     if (found == StripeStatus::PipeFound || found == StripeStatus::PipeAtImageEdge || found == StripeStatus::PipeBeyondRegion) {
         // Eq. 5's boundary points at the silhouette ends: the segment's dim flank columns.
@@ -269,6 +367,7 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
         end_settings.seabed_tolerance_mm = settings_.seabed_tolerance_mm;
         end_settings.min_depth_mm = settings_.min_depth_mm;
         end_settings.max_depth_mm = settings_.max_depth_mm;
+        end_settings.seabed_open = seabed_laser_open;
         PipeEnds ends;
         // The walk stays in the band of the segment's first column (the other band's rows are the
         // other laser's stripe's).
@@ -293,18 +392,6 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
             pipe_search_.status = StripeStatus::PipeBeyondRegion;  // the flank leaves the region: its end is not seen
         }
     }
-    profile.pipe = pipe_search_.segment;
-    profile.columns_off_sheet = pipe_search_.columns_off_sheet;
-    profile.pieces_behind_seabed = pipe_search_.pieces_behind_seabed;
-    std::uint16_t valid = 0;
-    for (std::uint16_t u = 0; u < frame.width; ++u) {
-        const bool is_valid = profile.column_class[u] != ColumnClass::None;
-        profile.centre_v_q8[u] = is_valid ? centres_.v_q8[u] : 0;
-        profile.peak[u] = is_valid ? centres_.peak[u] : 0;
-        valid = static_cast<std::uint16_t>(valid + (is_valid ? 1 : 0));
-    }
-    profile.valid_columns = valid;
-    profile.status = valid == 0 ? StripeStatus::NotFound : pipe_search_.status;
 }
 
 void StripeExtractor::summarise() {

@@ -118,6 +118,8 @@ PipeEndStop walk(const image::ImageView& image, RowRange region, const triangula
     // can break a dim cross-section in one column. The first failure is the reason to stop.
     PipeEndStop failure = PipeEndStop::NotRun;
     int gap = 0;
+    int on_line = 0;  // seabed_open: consecutive columns on the seabed line, skipped
+    const std::int32_t max_columns = settings.seabed_open ? settings.max_open_columns : settings.max_columns;
     for (std::int32_t step = 1;; ++step) {
         const std::int32_t u = end + dir * step;
         if (u < 0 || u >= image.width) return failure != PipeEndStop::NotRun ? failure : PipeEndStop::ImageEdge;
@@ -154,11 +156,22 @@ PipeEndStop walk(const image::ImageView& image, RowRange region, const triangula
         }
         const std::int32_t s = c.s_q30 >> kSheetShiftS;
         const std::int32_t w = c.w_q36 >> kSheetShiftW;
-        if (search.seabed.found &&
-            height_q4(w, search.seabed.at(s)) < 16 * std::int32_t{settings.seabed_tolerance_mm}) {
-            return failure != PipeEndStop::NotRun ? failure : PipeEndStop::Seabed;
+        if (search.seabed.found) {
+            // Q4 mm: |height| < 2^20 within the depth range.
+            const std::int32_t height = height_q4(w, search.seabed.at(s));
+            const std::int32_t tolerance = 16 * std::int32_t{settings.seabed_tolerance_mm};
+            if (!settings.seabed_open && height < tolerance) {
+                return failure != PipeEndStop::NotRun ? failure : PipeEndStop::Seabed;
+            }
+            if (settings.seabed_open && height < tolerance && height > -tolerance) {
+                // On the line: the pipe meets this seabed, or its flank crosses the other laser's
+                // seabed line on the way to its own seabed behind it.
+                if (++on_line > settings.max_line_columns) return failure != PipeEndStop::NotRun ? failure : PipeEndStop::Seabed;
+                continue;
+            }
         }
-        if (step > settings.max_columns) return PipeEndStop::Limit;
+        on_line = 0;
+        if (step > max_columns) return PipeEndStop::Limit;
         // Taken: the column joins the pipe segment.
         if (centres.state[cu] == ColumnState::Valid && !search.on_sheet[cu] && search.columns_off_sheet > 0) {
             --search.columns_off_sheet;  // counted off the sheet before: now on it

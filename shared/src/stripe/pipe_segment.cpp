@@ -141,6 +141,12 @@ bool runs_out_of_region(const ColumnCentres& centres, std::uint16_t width, const
 // The seabed line: the best of the seabed peak's level line, every long piece's own line and the
 // lines through two long pieces, then refitted twice to all the pieces on it.
 SeabedLine find_seabed(PipeSearch& search, const SeabedLine* own, const PieceSettings& settings) {
+    if (settings.seabed_level_only) {
+        SeabedLine level;
+        level.found = settings.seabed_depth_mm > 0;
+        if (level.found) level.w0 = static_cast<std::int32_t>((std::int64_t{1} << 24) / settings.seabed_depth_mm);
+        return level;
+    }
     constexpr int kCandidatePieces = 8;
     std::uint8_t longest[kCandidatePieces];
     int count = 0;
@@ -208,6 +214,20 @@ SeabedLine find_seabed(PipeSearch& search, const SeabedLine* own, const PieceSet
         best = line_of(sums);
     }
     return best;
+}
+
+// True if nine in ten of the piece's columns on the sheet lie within twice the tolerance of the
+// line (a stripe along it, not an arc that only meets it, whose own fitted line may lie on it).
+bool lies_on(const PipeSearch& search, const StripePiece& piece, const SeabedLine& line, std::int32_t tolerance_mm) {
+    const std::int32_t band = 32 * tolerance_mm;  // Q4 mm
+    std::int32_t on = 0, all = 0;                 // <= 1280
+    for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
+        if (!search.on_sheet[u]) continue;
+        const std::int32_t h = height_q4(search.w[u], line.at(search.s[u]));
+        ++all;
+        on += h > -band && h < band ? 1 : 0;
+    }
+    return all > 0 && 10 * on >= 9 * all;
 }
 
 // A piece not raised: on the seabed line, a little in front of it, or behind it (the line may be
@@ -495,7 +515,9 @@ void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const 
     for (std::uint8_t i = 0; i < search.piece_count; ++i) {
         const StripePiece& piece = search.pieces[i];
         PieceClass piece_class = PieceClass::Seabed;
-        if (search.seabed.found) {
+        const bool other_stripe = settings.seabed_level_only && settings.other_stripe.found &&
+                                  lies_on(search, piece, settings.other_stripe, settings.seabed_tolerance_mm);
+        if (search.seabed.found && !other_stripe) {
             const std::int32_t height = mean_height(piece, search.seabed);
             if (behind_line(piece, own[i], search.seabed, settings.seabed_tolerance_mm)) {
                 piece_class = PieceClass::BehindSeabed;

@@ -2,6 +2,18 @@
 
 namespace slv::stripe {
 
+const char* describe(ReadingRefusal refusal) {
+    switch (refusal) {
+        case ReadingRefusal::None: return "not refused";
+        case ReadingRefusal::StripeBehindSeabed: return "stripe centres lie behind a seabed line, and another reading fits";
+        case ReadingRefusal::TroughPipe: return "a pipe segment is a trough (the other laser's pipe on this sheet)";
+        case ReadingRefusal::BandsCrossed: return "the stripes cross in the image and a pipe is not seen whole in its band";
+        case ReadingRefusal::PipeInSeabedRows: return "the seabeds' lasers are open and a pipe is not seen whole clear of their rows";
+        case ReadingRefusal::ChosenPipeOutside: return "the reading the hint or cross-section chose puts a pipe outside its region";
+    }
+    return "unknown refusal";
+}
+
 const char* describe(StripeStatus status) {
     switch (status) {
         case StripeStatus::NotFound: return "stripe not found";

@@ -46,6 +46,18 @@ struct Hypothesis {
     // reading is never used, only weighed against the others, so that the mirror reading beside it
     // cannot win unchallenged.
     bool inseparable = false;
+    // Inseparable only because one peak is both lasers' seabed, and each laser's other peaks lie on
+    // its own side of it: rows still part the raised peaks (attribute_peaks may take the reading
+    // with the seabed left open).
+    bool shared_seabed_only = false;
+    // Inseparable only because ways of sharing out its contested peaks that interleave the lasers'
+    // rows give one of them to the other laser near the crossing (crossing_ways, bit m: way m of
+    // the open peaks; peak open[i] goes to laser bit i of m). The pipes' cross-sections may still
+    // tell those ways from the one taken (attribute_peaks).
+    std::uint16_t crossing_ways = 0;
+    std::uint8_t open_count = 0;
+    std::uint8_t open[4] = {};
+    bool crossing_ways_only = false;
 };
 
 std::int32_t distance(std::int32_t a, std::int32_t b) { return a > b ? a - b : b - a; }
@@ -187,9 +199,14 @@ Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uin
         for (int i = 0; i < open_count; ++i) {
             const int laser = (mask >> i) & 1;
             const bool near_crossing = distance(d.mm[0][open[i]], d.mm[1][open[i]]) <= s.max_seabed_step_mm;
-            crossing_way = crossing_way || ((agreed[i] == 0 || agreed[i] == 1) && agreed[i] != laser && near_crossing);
+            if ((agreed[i] == 0 || agreed[i] == 1) && agreed[i] != laser && near_crossing) {
+                crossing_way = true;
+                h.crossing_ways = static_cast<std::uint16_t>(h.crossing_ways | (1U << mask));
+            }
         }
     }
+    h.open_count = static_cast<std::uint8_t>(open_count);
+    for (int i = 0; i < open_count; ++i) h.open[i] = open[i];
     // Where every valid way interleaves (stripes crossing in the image, e.g. a support's top between
     // the seabeds), the reading explains those peaks all the same: it is credited for them, so that
     // it rivals a separable reading that explains less, and it is inseparable.
@@ -203,17 +220,54 @@ Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uin
             ++h.contested;
         }
     }
+    const bool crossing_ways_only = crossing_way && !only_interleaved && a != b && runs_at_most(h.laser_of_peak, count, 1);
     crossing_way = crossing_way || only_interleaved;
     h.valid = true;
-    h.inseparable = a == b || crossing_way || !runs_at_most(h.laser_of_peak, count, kMaxRegionBands);
+    bool rows_mixed = crossing_way || !runs_at_most(h.laser_of_peak, count, kMaxRegionBands);
     // A peak left to neither laser where both sheets put it at the same depth: both lasers' stripes
     // meet in its rows (a surface at the crossing), and whichever region holds them mixes the two.
-    for (std::uint8_t p = 0; p < count && !h.inseparable; ++p) {
-        h.inseparable = claims[p][0] && claims[p][1] && h.laser_of_peak[p] == kNone &&
-                        distance(d.mm[0][p], d.mm[1][p]) < 2 * std::int32_t{s.min_pipe_height_mm};
+    for (std::uint8_t p = 0; p < count && !rows_mixed; ++p) {
+        rows_mixed = claims[p][0] && claims[p][1] && h.laser_of_peak[p] == kNone &&
+                     distance(d.mm[0][p], d.mm[1][p]) < 2 * std::int32_t{s.min_pipe_height_mm};
+    }
+    h.inseparable = a == b || rows_mixed;
+    h.crossing_ways_only = crossing_ways_only;
+    for (std::uint8_t p = 0; p < count && h.crossing_ways_only; ++p) {
+        h.crossing_ways_only = !(claims[p][0] && claims[p][1] && h.laser_of_peak[p] == kNone &&
+                                 distance(d.mm[0][p], d.mm[1][p]) < 2 * std::int32_t{s.min_pipe_height_mm});
+    }
+    if (a == b && !rows_mixed) {
+        // Every peak above the shared seabed one laser's and every peak below it the other's (the
+        // sheets move opposite ways in the image on a raised surface).
+        std::int8_t above = kNone, below = kNone;
+        bool sides_hold = true;
+        for (std::uint8_t p = 0; p < count; ++p) {
+            const std::int8_t laser = h.laser_of_peak[p];
+            if (laser == kNone || laser == kBoth) continue;
+            std::int8_t& side = p < a ? above : below;
+            sides_hold = sides_hold && (side == kNone || side == laser);
+            side = laser;
+        }
+        h.shared_seabed_only = sides_hold && (above == kNone || below == kNone || above != below);
     }
     const std::int8_t alone = a == kNone ? b : a;
     h.complete = (a != kNone && b != kNone) || d.mm[a == kNone ? 1 : 0][alone] < s.pair_min_depth_mm;
+    // The other laser's seabed lies at the sheets' crossing (both sheets put it at one depth), and
+    // this laser's only stripe is a seabed seen only between its columns, raised above it on this
+    // sheet: this laser's light on the outer columns is unexplained unless it is in that same peak,
+    // the seabed both lasers share, and the peak taken for its seabed is a raised surface on it.
+    // Such a reading leaves out a stripe (the reading with the shared seabed does not).
+    for (int laser = 0; laser < 2 && h.complete && a != b; ++laser) {
+        const std::int8_t own = h.seabed[laser];
+        const std::int8_t other = h.seabed[1 - laser];
+        if (own == kNone || other == kNone || d.mm[laser][other] < 0) continue;
+        const bool other_at_crossing = distance(d.mm[0][other], d.mm[1][other]) < 2 * std::int32_t{s.min_pipe_height_mm};
+        const bool own_raised = d.mm[laser][other] - d.mm[laser][own] >= std::int32_t{s.min_pipe_height_mm};
+        bool alone_in_reading = true;
+        for (std::uint8_t p = 0; p < count; ++p) alone_in_reading = alone_in_reading && (p == own || h.laser_of_peak[p] != laser);
+        h.complete = !(other_at_crossing && own_raised && alone_in_reading &&
+                       footprint_encloses(footprints, static_cast<std::uint8_t>(other), static_cast<std::uint8_t>(own)));
+    }
     return h;
 }
 
@@ -365,6 +419,21 @@ int round_pipe_reading(const Hypothesis* hypotheses, int n, std::uint8_t count, 
     return chosen;
 }
 
+// True if h's pipes both bulge towards the camera by min_pipe_bulge_q8 and every crossing way of
+// sharing out its open peaks (Hypothesis::crossing_ways) makes some laser's pipe a surface that can
+// be judged and bulges less (a trough: the other laser's pipe read on this sheet).
+bool crossing_ways_are_troughs(const Hypothesis& h, const PeakDepths& d, CrossSections& sections, const ExtractionSettings& s) {
+    if (sections.bulge_q8(h, d) < std::int32_t{s.min_pipe_bulge_q8}) return false;
+    for (int mask = 0; mask < (1 << h.open_count); ++mask) {
+        if (((h.crossing_ways >> mask) & 1U) == 0) continue;
+        Hypothesis way = h;
+        for (int i = 0; i < h.open_count; ++i) way.laser_of_peak[h.open[i]] = static_cast<std::int8_t>((mask >> i) & 1);
+        const std::int32_t b = sections.bulge_q8(way, d);
+        if (b < 0 || b >= std::int32_t{s.min_pipe_bulge_q8}) return false;
+    }
+    return true;
+}
+
 // Largest distance of the hypothesis' seabed depths from the hint, or -1 if the hint says nothing.
 std::int32_t hint_deviation(const Hypothesis& h, const PeakDepths& d, const DepthHint& hint) {
     std::int32_t worst = -1;
@@ -388,7 +457,8 @@ std::int32_t hint_tolerance(const DepthHint& hint, const ExtractionSettings& s) 
 void build_regions(const Hypothesis& h, const RowPeak* peaks, std::uint8_t count, const PeakDepths& d,
                    const ExtractionSettings& s, PeakAttribution& out) {
     for (std::uint8_t p = 0; p < count; ++p) {
-        out.laser_of_peak[p] = h.laser_of_peak[p];
+        // A seabed both lasers share is explained but left to neither (its laser is open).
+        out.laser_of_peak[p] = h.laser_of_peak[p] == kBoth ? kNone : h.laser_of_peak[p];
         if (h.laser_of_peak[p] == kNone) ++out.unattributed_peaks;
     }
     out.contested_peaks = h.contested;
@@ -426,6 +496,17 @@ void build_regions(const Hypothesis& h, const RowPeak* peaks, std::uint8_t count
         runs[i].bottom = middle;
         runs[i + 1].top = middle + 1;
     }
+    // A seabed both lasers share (the sheets cross at its depth): each laser's region reaches over
+    // its rows, so that both find the seabed line under their pipes. Only there do they share rows.
+    if (h.seabed[0] != kNone && h.seabed[0] == h.seabed[1]) {
+        const int seabed_row = peaks[h.seabed[0]].row;
+        const int top = seabed_row - s.region_half_width;
+        const int bottom = seabed_row + s.region_half_width;
+        for (int i = 0; i < run_count; ++i) {
+            runs[i].top = top < runs[i].top ? (top < 0 ? 0 : top) : runs[i].top;
+            runs[i].bottom = bottom > runs[i].bottom ? (bottom > s.image_height - 1 ? s.image_height - 1 : bottom) : runs[i].bottom;
+        }
+    }
     for (int laser = 0; laser < 2; ++laser) {
         if (h.seabed[laser] == kNone) continue;
         StripeRegion& r = out.regions[static_cast<std::size_t>(laser)];
@@ -433,6 +514,8 @@ void build_regions(const Hypothesis& h, const RowPeak* peaks, std::uint8_t count
         r.found = true;
         r.seabed_peak_row = peaks[seabed].row;
         r.seabed_depth_mm = d.mm[laser][seabed];
+        const std::int8_t other = h.seabed[1 - laser];
+        r.other_seabed_depth_mm = other != kNone && other != seabed ? d.mm[laser][other] : -1;
         const int pipe = nearest_raised_peak(h, d, count, laser);
         r.has_pipe_peak = pipe >= 0;
         r.pipe_peak_row = pipe >= 0 ? peaks[pipe].row : 0;
@@ -440,8 +523,37 @@ void build_regions(const Hypothesis& h, const RowPeak* peaks, std::uint8_t count
             if (runs[i].laser != laser || r.band_count == kMaxRegionBands) continue;  // runs_at_most: <= 2
             r.bands[r.band_count++] = RowRange{static_cast<std::uint16_t>(runs[i].top), static_cast<std::uint16_t>(runs[i].bottom)};
         }
+        if (r.band_count == 0) {  // only the shared seabed: its rows
+            const int top = int{r.seabed_peak_row} - s.region_half_width;
+            const int bottom = int{r.seabed_peak_row} + s.region_half_width;
+            r.bands[r.band_count++] = RowRange{static_cast<std::uint16_t>(top < 0 ? 0 : top),
+                                               static_cast<std::uint16_t>(bottom > s.image_height - 1 ? s.image_height - 1 : bottom)};
+        }
         r.rows = RowRange{r.bands[0].top, r.bands[r.band_count - 1].bottom};
     }
+}
+
+// True if a laser's pipe stripe in h, followed across the pipe (follow_stripe_arc), reaches the
+// edge of the band of rows its peak lies in (build_regions): its flank runs into the other
+// laser's band.
+bool pipe_leaves_band(const Hypothesis& h, const RowPeak* peaks, std::uint8_t count, const PeakDepths& d,
+                      const PeakFootprints& footprints, const ExtractionSettings& s, const image::ImageView& image) {
+    PeakAttribution regions;
+    build_regions(h, peaks, count, d, s, regions);
+    std::uint8_t pipe[2];
+    if (!pipe_peaks(h, d, count, pipe)) return false;
+    for (int laser = 0; laser < 2; ++laser) {
+        const StripeArc arc = follow_stripe_arc(image, peaks, count, pipe[laser], footprints, s.min_contrast);
+        if (!arc.found) continue;
+        const StripeRegion& r = regions.regions[static_cast<std::size_t>(laser)];
+        const std::uint16_t row = peaks[pipe[laser]].row;
+        for (std::uint8_t b = 0; b < r.band_count; ++b) {
+            if (row < r.bands[b].top || row > r.bands[b].bottom) continue;
+            // The arc stops within 3 rows of another peak's row: a band's edge lies halfway to it.
+            if (arc.extreme[0].v <= r.bands[b].top || arc.extreme[1].v >= r.bands[b].bottom) return true;
+        }
+    }
+    return false;
 }
 
 }  // namespace
@@ -513,6 +625,27 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
         build_regions(hypotheses[best], peaks, count, d, settings, out);
         return out;
     }
+    // A pipe near the sheets' crossing: its peaks could be shared out the other way, interleaving
+    // the lasers' rows (the pipe on the near side of the crossing, the stripes crossing). That way
+    // makes a pipe a trough where the reading's pipes bulge: the cross-sections decide.
+    if (!rival && hypotheses[best].crossing_ways_only && image != nullptr) {
+        CrossSections sections{*image, peaks, count, footprints, geometry, settings.min_contrast, {}, {}};
+        if (crossing_ways_are_troughs(hypotheses[best], d, sections, settings)) {
+            out.other_readings = count_others(best);
+            out.status = Attribution::ResolvedByCrossSection;
+            build_regions(hypotheses[best], peaks, count, d, settings, out);
+            return out;
+        }
+    }
+    // A seabed at the sheets' crossing is both lasers' stripe, and no other reading rivals: the
+    // raised peaks are attributed, the seabed is left open (the extractor's SeabedAmbiguous checks:
+    // the pipes seen whole and clear of the seabed's rows, no seabed centre emitted).
+    if (!rival && hypotheses[best].shared_seabed_only) {
+        out.other_readings = count_others(best);
+        out.status = Attribution::SeabedAmbiguous;
+        build_regions(hypotheses[best], peaks, count, d, settings, out);
+        return out;
+    }
     // The hint decides for the contender nearest to it if that one lies within the hint's tolerance
     // and every conflicting contender at least one tolerance farther. Choosing wrongly then needs a
     // hint error of more than a tolerance towards the wrong reading: the wrong reading lies at
@@ -534,6 +667,16 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
         if (i == chosen || !contender(i) || !conflict(hypotheses[i], hypotheses[chosen], count)) continue;
         const std::int32_t dev = hint_deviation(hypotheses[i], d, hint);
         decided = dev >= 0 && dev >= chosen_dev + tolerance;
+    }
+    // The hint may choose a reading whose lasers' rows interleave (the stripes cross in the image)
+    // where the only other one is it with the seabeds traded, whose rows part the lasers. The bands
+    // of the first cannot hold a pipe whose flank crosses the other laser's band; the second, with
+    // the seabeds open, is the same pipe and searches it in front of either seabed (extractor).
+    // Where a pipe peak's stripe, followed across the pipe, leaves its band, the hint leaves the
+    // seabeds open as no hint does.
+    if (decided && image != nullptr && !runs_at_most(hypotheses[chosen].laser_of_peak, count, 1) &&
+        seabeds_only_reading(hypotheses, n, count, contender) >= 0) {
+        decided = !pipe_leaves_band(hypotheses[chosen], peaks, count, d, footprints, settings, *image);
     }
     if (!decided || hypotheses[chosen].inseparable) {
         const int separate = seabeds_only_reading(hypotheses, n, count, contender);

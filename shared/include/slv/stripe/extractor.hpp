@@ -43,6 +43,10 @@ public:
 private:
     void extract_stripe(const image::ImageView& frame, const StripeRegion& region,
                         const triangulation::CompactSheetTable& sheet, StripeProfile& profile, bool seabed_laser_open);
+    // After find_pipe_segment: the walk to the pipe's silhouette ends (pipe_ends.hpp) and the status
+    // that follows from where it stopped.
+    void find_pipe_ends(const image::ImageView& frame, const StripeRegion& region, const triangulation::CompactSheetTable& sheet,
+                        bool seabed_laser_open, StripeProfile& profile);
     [[nodiscard]] DepthHint current_hint() const;
     void summarise();
 

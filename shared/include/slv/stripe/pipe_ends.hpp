@@ -32,6 +32,13 @@ struct EndSettings {
     std::uint8_t seabed_tolerance_mm = 4; // a centre within this of the seabed line is the seabed
     std::uint16_t min_depth_mm = 250;     // the depth range of a centre on the sheet
     std::uint16_t max_depth_mm = 1200;
+    // The seabed's laser is open (Attribution::SeabedAmbiguous): the seabed line may be the other
+    // laser's seabed stripe read on this sheet, and a pipe in front of the true seabed may run on
+    // behind it. Then only a run of more than max_line_columns centres on the line is the seabed;
+    // columns on the line are skipped, and the walk goes on behind it, up to max_open_columns.
+    bool seabed_open = false;
+    std::uint8_t max_line_columns = 3;
+    std::uint8_t max_open_columns = 96;   // <= 255 - max_line_columns - max_gap
 };
 
 struct PipeEnds {

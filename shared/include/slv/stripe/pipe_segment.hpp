@@ -36,6 +36,15 @@ struct StripePiece {
     std::int32_t s_first = 0, s_last = 0;  // s' of the first and last columns
 };
 
+// The seabed line in (s', w'): w' = w0 + slope (s' - s0), slope Q16.
+struct SeabedLine {
+    bool found = false;
+    std::int32_t s0 = 0;
+    std::int32_t w0 = 0;
+    std::int64_t slope_q16 = 0;
+    [[nodiscard]] std::int64_t at(std::int32_t s) const { return w0 + ((std::int64_t{s} - s0) * slope_q16) / 65536; }
+};
+
 struct PieceSettings {
     std::uint8_t piece_jump = 3;       // px
     std::uint8_t max_column_gap = 8;   // columns
@@ -54,6 +63,13 @@ struct PieceSettings {
     // pipe still stands out (the extractor keeps the frame only if the pipe is seen whole and
     // clear of the seabeds, and drops the seabed centres).
     bool seabed_laser_open = false;
+    // The seabed is the level line at seabed_depth_mm, fitted to nothing: the seabed peak taken
+    // lies outside this laser's region (the other laser's rows, where the seabeds' lasers are open
+    // and that peak is this laser's seabed in the traded reading).
+    bool seabed_level_only = false;
+    // With seabed_level_only: the line the first search took for the seabed (the other laser's
+    // seabed stripe on this sheet). Pieces on it are that stripe: seabed, not raised.
+    SeabedLine other_stripe{};
 };
 
 inline constexpr std::uint8_t kMaxPieces = 64;
@@ -77,15 +93,6 @@ inline constexpr int kSheetShiftW = 12;
     if (den <= 0) return 0;
     return static_cast<std::int32_t>(dw * 4096) / den;
 }
-
-// The seabed line in (s', w'): w' = w0 + slope (s' - s0), slope Q16.
-struct SeabedLine {
-    bool found = false;
-    std::int32_t s0 = 0;
-    std::int32_t w0 = 0;
-    std::int64_t slope_q16 = 0;
-    [[nodiscard]] std::int64_t at(std::int32_t s) const { return w0 + ((std::int64_t{s} - s0) * slope_q16) / 65536; }
-};
 
 struct PipeSearch {
     StripeStatus status = StripeStatus::NotFound;

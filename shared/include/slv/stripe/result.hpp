@@ -54,6 +54,18 @@ enum class PipeEndStop : std::uint8_t {
     Limit,       // EndSettings::max_columns added and the stripe goes on
 };
 
+// Why the extractor refused the reading the attribution took (the frame is then StripesAmbiguous
+// and FrameResult::attribution Ambiguous): what the stripes showed that the reading cannot explain.
+enum class ReadingRefusal : std::uint8_t {
+    None = 0,
+    StripeBehindSeabed,  // centres behind a seabed line, where another reading of the peaks fits
+    TroughPipe,          // a pipe segment nearest at its ends: the other laser's pipe on this sheet
+    BandsCrossed,        // stripes crossing in the image, and a pipe not seen whole in its band
+    PipeInSeabedRows,    // seabeds left open, and a pipe not seen whole or reaching the seabeds' rows
+    ChosenPipeOutside,   // the hint or the cross-section chose the reading, and its pipe leaves its region
+};
+
+[[nodiscard]] const char* describe(ReadingRefusal refusal);
 [[nodiscard]] const char* describe(StripeStatus status);
 [[nodiscard]] const char* describe(FrameStatus status);
 [[nodiscard]] const char* describe(PipeEndStop stop);
@@ -90,6 +102,9 @@ struct StripeProfile {
     // the depth range (another laser's light, clutter), and pieces behind the seabed line.
     std::uint16_t columns_off_sheet = 0;
     std::uint8_t pieces_behind_seabed = 0;
+    // Attribution::SeabedAmbiguous: centres of raised pieces off the pipe segment in the seabeds'
+    // rows (either laser's seabed stripe, where the two part with roll or slope): dropped.
+    std::uint16_t columns_in_open_seabeds = 0;
     std::int32_t seabed_peak_depth_mm = 0;  // depth of the seabed peak on this sheet (attribution); 0: none
     PipeSegment pipe{};                  // valid if status is PipeFound, PipeAtImageEdge or PipeBeyondRegion
     // Columns the walk to the silhouette ends moved each end of the pipe segment outwards ([0]
@@ -121,6 +136,9 @@ struct FrameResult {
     // Which laser each peak was given to (0, 1; -1: none), and how the attribution was decided.
     std::array<std::int8_t, kMaxRowPeaks> peak_laser{};
     Attribution attribution = Attribution::NoPeaks;
+    // Set where the extractor refused the attribution's reading: what it was and why.
+    Attribution refused_attribution = Attribution::NoPeaks;
+    ReadingRefusal refusal = ReadingRefusal::None;
     std::uint8_t unattributed_peaks = 0;  // peaks no laser explains: dropped
     std::uint8_t contested_peaks = 0;     // raised peaks either laser could claim: dropped
     std::array<StripeProfile, 2> stripes{};  // [0] laser 1, [1] laser 2

@@ -22,6 +22,10 @@ struct StripeRegion {
     std::uint16_t pipe_peak_row = 0;    // v_l1 / v_l2 of eq. 4: the nearest raised peak (valid if has_pipe_peak)
     std::uint16_t seabed_peak_row = 0;
     std::int32_t seabed_depth_mm = -1;  // depth of the seabed peak on this laser's sheet
+    // Depth on this laser's sheet of the other laser's seabed peak; -1 if there is none or it is
+    // this one's. Where the seabeds' lasers are open (SeabedAmbiguous), that peak may be this
+    // laser's seabed instead.
+    std::int32_t other_seabed_depth_mm = -1;
     RowRange rows{};                    // the peaks' regions [v - h_t, v + h_t], joined
     // Where the other laser's stripe crosses this one's in the image (a converging sensor's pipe in
     // front of the sheets' crossing on a seabed behind it), this laser's peaks lie on both sides of

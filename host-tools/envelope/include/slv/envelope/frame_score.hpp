@@ -40,6 +40,8 @@ struct BoundaryScore {
 
 struct ImageScore {
     stripe::FrameStatus status = stripe::FrameStatus::NotConfigured;
+    stripe::Attribution attribution = stripe::Attribution::NoPeaks;
+    stripe::ReadingRefusal refusal = stripe::ReadingRefusal::None;  // why the extractor refused a reading, if it did
     std::array<evaluation::StripeScore, 2> lasers;  // centres against the truth, wrong_sheet filled
     std::optional<BoundaryScore> boundary;          // FeaturesFound on an expected frame
     [[nodiscard]] bool features_found() const { return status == stripe::FrameStatus::FeaturesFound; }
