@@ -72,3 +72,24 @@ TEST_CASE("cross-section: a flat stripe does not bulge, and no stripe cannot be 
     CHECK(arc_bulge_q8(none, *g.geometry().lasers[0]) == -1);
     CHECK_FALSE(follow_stripe_arc(frame.view(), peaks.data(), 2, 0, PeakFootprints{}, 16).found);
 }
+
+TEST_CASE("cross-section: a dim flank is followed to a sixteenth of the way from the background, not a quarter",
+          "[stripe][cross-section]") {
+    // A stripe of peak 180 on columns 500-780 with dim ends (peak 40) on 300-499 and 781-980, over
+    // a background of 8: a quarter of the way is 51 (the dim ends stop the walk), a sixteenth 24.
+    slv::test::FramePainter frame(1280, 1024, 8);
+    frame.stripe(500, 780, 400 * 256, 3, 180);
+    frame.stripe(300, 499, 400 * 256, 3, 40);
+    frame.stripe(781, 980, 400 * 256, 3, 40);
+    const std::vector<RowPeak> peaks{{400, 1000}};
+    PeakFootprints footprints;
+    find_peak_footprints(frame.view(), peaks.data(), 1, 16, footprints);
+    const StripeArc quarter = follow_stripe_arc(frame.view(), peaks.data(), 1, 0, footprints, 16);
+    REQUIRE(quarter.found);
+    CHECK(quarter.end[0].u >= 500);
+    CHECK(quarter.end[1].u <= 780);
+    const StripeArc sixteenth = follow_stripe_arc(frame.view(), peaks.data(), 1, 0, footprints, 16, 16);
+    REQUIRE(sixteenth.found);
+    CHECK(sixteenth.end[0].u <= 303);
+    CHECK(sixteenth.end[1].u >= 977);
+}

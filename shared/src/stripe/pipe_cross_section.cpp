@@ -35,7 +35,7 @@ bool near_other_peak(const RowPeak* peaks, std::uint8_t count, std::uint8_t p, i
 }  // namespace
 
 StripeArc follow_stripe_arc(const image::ImageView& image, const RowPeak* peaks, std::uint8_t count, std::uint8_t p,
-                            const PeakFootprints& footprints, std::uint8_t min_contrast) {
+                            const PeakFootprints& footprints, std::uint8_t min_contrast, std::uint8_t fade_divisor) {
     StripeArc arc;
     if (!image.is_valid() || !footprints.valid || p >= count || footprints.columns[p] == 0) return arc;
     // The middle of the footprint's span: the pipe's top, for a pipe's peak.
@@ -53,7 +53,7 @@ StripeArc follow_stripe_arc(const image::ImageView& image, const RowPeak* peaks,
     }
     if (background == 255 || top < background + min_contrast) return arc;
     // background < top <= 255: the threshold stays within 0..255.
-    int threshold = background + (top - background) / 4;
+    int threshold = background + (top - background) / (fade_divisor > 0 ? fade_divisor : 1);
     if (threshold < background + min_contrast) threshold = background + min_contrast;
     arc.found = true;
     arc.samples = 1;

@@ -536,6 +536,8 @@ void build_regions(const Hypothesis& h, const RowPeak* peaks, std::uint8_t count
 // True if a laser's pipe stripe in h, followed across the pipe (follow_stripe_arc), reaches the
 // edge of the band of rows its peak lies in (build_regions): its flank runs into the other
 // laser's band.
+constexpr int kBandEdgeRows = 8;
+
 bool pipe_leaves_band(const Hypothesis& h, const RowPeak* peaks, std::uint8_t count, const PeakDepths& d,
                       const PeakFootprints& footprints, const ExtractionSettings& s, const image::ImageView& image) {
     PeakAttribution regions;
@@ -543,14 +545,19 @@ bool pipe_leaves_band(const Hypothesis& h, const RowPeak* peaks, std::uint8_t co
     std::uint8_t pipe[2];
     if (!pipe_peaks(h, d, count, pipe)) return false;
     for (int laser = 0; laser < 2; ++laser) {
-        const StripeArc arc = follow_stripe_arc(image, peaks, count, pipe[laser], footprints, s.min_contrast);
+        // A grazing flank is dim: followed down to a sixteenth of the way from the background.
+        const StripeArc arc = follow_stripe_arc(image, peaks, count, pipe[laser], footprints, s.min_contrast, 16);
         if (!arc.found) continue;
         const StripeRegion& r = regions.regions[static_cast<std::size_t>(laser)];
         const std::uint16_t row = peaks[pipe[laser]].row;
         for (std::uint8_t b = 0; b < r.band_count; ++b) {
             if (row < r.bands[b].top || row > r.bands[b].bottom) continue;
-            // The arc stops within 3 rows of another peak's row: a band's edge lies halfway to it.
-            if (arc.extreme[0].v <= r.bands[b].top || arc.extreme[1].v >= r.bands[b].bottom) return true;
+            // The arc stops within 3 rows of another peak's row (a band's edge lies halfway to it),
+            // and where the flank turns steeper than its steps follow (1.5 rows a column), a few
+            // rows short of the silhouette: within kBandEdgeRows of the edge, the flank crosses it.
+            if (arc.extreme[0].v <= r.bands[b].top + kBandEdgeRows || arc.extreme[1].v + kBandEdgeRows >= r.bands[b].bottom) {
+                return true;
+            }
         }
     }
     return false;

@@ -35,8 +35,11 @@ inline constexpr std::uint16_t kArcSearchRows = 6;  // rows searched either side
 // the way from the background (the darkest of rows v +- 8 at the start) to the start's brightness
 // (and min_contrast above the background), at the image border, or within 3 rows of another peak's
 // row (a stripe that reaches the seabed's or another laser's rows). At most 2 x 320 x 13 pixel reads.
+// fade_divisor: the walk stops where the stripe is darker than 1 / fade_divisor of the way from
+// the background to the start (4: a quarter; larger follows a dim flank farther), 1..255.
 [[nodiscard]] StripeArc follow_stripe_arc(const image::ImageView& image, const RowPeak* peaks, std::uint8_t count, std::uint8_t p,
-                                          const PeakFootprints& footprints, std::uint8_t min_contrast);
+                                          const PeakFootprints& footprints, std::uint8_t min_contrast,
+                                          std::uint8_t fade_divisor = 4);
 
 // How far an arc triangulated on a sheet bulges towards the camera, over its half-width, Q8 (256:
 // by its half-width; about 0.5-0.8 for a pipe seen whole, less for a buried pipe's crown): the
