@@ -220,22 +220,19 @@ Hypothesis evaluate(std::int8_t a, std::int8_t b, const RowPeak* peaks, std::uin
             ++h.contested;
         }
     }
-    const bool crossing_ways_only = crossing_way && !only_interleaved && a != b && runs_at_most(h.laser_of_peak, count, 1);
-    crossing_way = crossing_way || only_interleaved;
     h.valid = true;
-    bool rows_mixed = crossing_way || !runs_at_most(h.laser_of_peak, count, kMaxRegionBands);
     // A peak left to neither laser where both sheets put it at the same depth: both lasers' stripes
     // meet in its rows (a surface at the crossing), and whichever region holds them mixes the two.
-    for (std::uint8_t p = 0; p < count && !rows_mixed; ++p) {
-        rows_mixed = claims[p][0] && claims[p][1] && h.laser_of_peak[p] == kNone &&
-                     distance(d.mm[0][p], d.mm[1][p]) < 2 * std::int32_t{s.min_pipe_height_mm};
+    bool contested_at_crossing = false;
+    for (std::uint8_t p = 0; p < count && !contested_at_crossing; ++p) {
+        contested_at_crossing = claims[p][0] && claims[p][1] && h.laser_of_peak[p] == kNone &&
+                                distance(d.mm[0][p], d.mm[1][p]) < 2 * std::int32_t{s.min_pipe_height_mm};
     }
+    const bool rows_mixed = crossing_way || only_interleaved || contested_at_crossing ||
+                            !runs_at_most(h.laser_of_peak, count, kMaxRegionBands);
     h.inseparable = a == b || rows_mixed;
-    h.crossing_ways_only = crossing_ways_only;
-    for (std::uint8_t p = 0; p < count && h.crossing_ways_only; ++p) {
-        h.crossing_ways_only = !(claims[p][0] && claims[p][1] && h.laser_of_peak[p] == kNone &&
-                                 distance(d.mm[0][p], d.mm[1][p]) < 2 * std::int32_t{s.min_pipe_height_mm});
-    }
+    h.crossing_ways_only = crossing_way && !only_interleaved && !contested_at_crossing && a != b &&
+                           runs_at_most(h.laser_of_peak, count, 1);
     if (a == b && !rows_mixed) {
         // Every peak above the shared seabed one laser's and every peak below it the other's (the
         // sheets move opposite ways in the image on a raised surface).
@@ -454,6 +451,14 @@ std::int32_t hint_tolerance(const DepthHint& hint, const ExtractionSettings& s) 
     return std::int32_t{s.hint_tolerance_mm} + (clamped * std::int32_t{s.hint_tolerance_permille} + 500) / 1000;
 }
 
+// Rows [row - half_width, row + half_width], clamped to the image.
+RowRange rows_around(int row, int half_width, int image_height) {
+    const int top = row - half_width;
+    const int bottom = row + half_width;
+    return RowRange{static_cast<std::uint16_t>(top < 0 ? 0 : top),
+                    static_cast<std::uint16_t>(bottom > image_height - 1 ? image_height - 1 : bottom)};
+}
+
 void build_regions(const Hypothesis& h, const RowPeak* peaks, std::uint8_t count, const PeakDepths& d,
                    const ExtractionSettings& s, PeakAttribution& out) {
     for (std::uint8_t p = 0; p < count; ++p) {
@@ -499,12 +504,10 @@ void build_regions(const Hypothesis& h, const RowPeak* peaks, std::uint8_t count
     // A seabed both lasers share (the sheets cross at its depth): each laser's region reaches over
     // its rows, so that both find the seabed line under their pipes. Only there do they share rows.
     if (h.seabed[0] != kNone && h.seabed[0] == h.seabed[1]) {
-        const int seabed_row = peaks[h.seabed[0]].row;
-        const int top = seabed_row - s.region_half_width;
-        const int bottom = seabed_row + s.region_half_width;
+        const RowRange seabed = rows_around(peaks[h.seabed[0]].row, s.region_half_width, s.image_height);
         for (int i = 0; i < run_count; ++i) {
-            runs[i].top = top < runs[i].top ? (top < 0 ? 0 : top) : runs[i].top;
-            runs[i].bottom = bottom > runs[i].bottom ? (bottom > s.image_height - 1 ? s.image_height - 1 : bottom) : runs[i].bottom;
+            runs[i].top = seabed.top < runs[i].top ? seabed.top : runs[i].top;
+            runs[i].bottom = seabed.bottom > runs[i].bottom ? seabed.bottom : runs[i].bottom;
         }
     }
     for (int laser = 0; laser < 2; ++laser) {
@@ -524,10 +527,7 @@ void build_regions(const Hypothesis& h, const RowPeak* peaks, std::uint8_t count
             r.bands[r.band_count++] = RowRange{static_cast<std::uint16_t>(runs[i].top), static_cast<std::uint16_t>(runs[i].bottom)};
         }
         if (r.band_count == 0) {  // only the shared seabed: its rows
-            const int top = int{r.seabed_peak_row} - s.region_half_width;
-            const int bottom = int{r.seabed_peak_row} + s.region_half_width;
-            r.bands[r.band_count++] = RowRange{static_cast<std::uint16_t>(top < 0 ? 0 : top),
-                                               static_cast<std::uint16_t>(bottom > s.image_height - 1 ? s.image_height - 1 : bottom)};
+            r.bands[r.band_count++] = rows_around(r.seabed_peak_row, s.region_half_width, s.image_height);
         }
         r.rows = RowRange{r.bands[0].top, r.bands[r.band_count - 1].bottom};
     }
