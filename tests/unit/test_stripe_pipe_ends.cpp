@@ -54,6 +54,23 @@ void paint_pipe(FramePainter& f, std::int32_t seabed_row, int first, int last, i
     }
 }
 
+// Laser 1: the pipe's top on columns 100..200; its dim flank drops from the top (row 160) 2 rows a
+// column to row 178 at column 91; the bright seabed stripe (row 180) runs beyond column 204 and
+// from column 90 leftwards, where `row_q8` (column -> row, Q8) may lift its last columns.
+template <class RowQ8>
+void paint_flank_onto_seabed(FramePainter& f, RowQ8 row_q8) {
+    for (int u = 0; u < kWidth; ++u) {
+        const auto cu = static_cast<std::uint16_t>(u);
+        if (u >= 100 && u <= 200) {
+            f.tent(cu, q8(kSeabed1 - kRaise), 3, kBright);
+        } else if (u >= 91 && u < 100) {
+            f.tent(cu, q8(kSeabed1 - kRaise + 2 * (100 - u)), 3, kDim);
+        } else if (u <= 90 || u > 204) {
+            f.tent(cu, row_q8(u), 3, kBright);
+        }
+    }
+}
+
 std::uint16_t count_valid(const StripeProfile& s) {
     std::uint16_t n = 0;
     for (std::uint16_t u = 0; u < kWidth; ++u) n = static_cast<std::uint16_t>(n + (s.column_class[u] != ColumnClass::None ? 1 : 0));
@@ -105,18 +122,8 @@ TEST_CASE("the pipe's dim flank columns reach the true silhouette ends", "[strip
 
 TEST_CASE("the walk stops on the seabed line where the flank meets the seabed", "[stripe][pipe_ends]") {
     FramePainter f(kWidth, kHeight, 8);
-    // Laser 1: the dim flank drops from the top (row 160) 2 rows a column to row 178 at column 91,
-    // and the bright seabed stripe (row 180) goes on from column 90 leftwards; no shadow there.
-    for (int u = 0; u < kWidth; ++u) {
-        const auto cu = static_cast<std::uint16_t>(u);
-        if (u >= 100 && u <= 200) {
-            f.tent(cu, q8(kSeabed1 - kRaise), 3, kBright);
-        } else if (u >= 91 && u < 100) {
-            f.tent(cu, q8(kSeabed1 - kRaise + 2 * (100 - u)), 3, kDim);
-        } else if (u <= 90 || u > 204) {
-            f.tent(cu, q8(kSeabed1), 3, kBright);
-        }
-    }
+    // Laser 1's flank comes down to the seabed stripe at column 90; no shadow there.
+    paint_flank_onto_seabed(f, [](int) { return q8(kSeabed1); });
     paint_pipe(f, kSeabed2, 100, 200, 0);
     const FrameResult& r = extract(f);
     REQUIRE(r.status == FrameStatus::FeaturesFound);
@@ -128,6 +135,29 @@ TEST_CASE("the walk stops on the seabed line where the flank meets the seabed", 
     CHECK(std::abs(s.centre_v_q8[90] - q8(kSeabed1)) <= 16);
     CHECK(s.pipe.last_column == 200);  // the shadow on the right
     CHECK(s.pipe_end_added[1] == 0);
+    CHECK(s.valid_columns == count_valid(s));
+}
+
+TEST_CASE("a flank that comes down to the seabed ends where it meets it, not at the seabed tolerance", "[stripe][pipe_ends]") {
+    FramePainter f(kWidth, kHeight, 8);
+    // Laser 1 as in the test above, but the seabed stripe's last columns before the flank (87..90)
+    // are its foot, 3.5, 3.0, 2.5 and 2.0 mm above the seabed: less than the 4 mm seabed
+    // tolerance, more than the 1 mm at which the foot ends.
+    const double seabed_z = 25000.0 / (230.0 - q8(kSeabed1) / 256.0);  // 502.5 mm
+    const auto row_q8_at_height = [&](double h) {
+        return static_cast<std::int32_t>((230.0 - 25000.0 / (seabed_z - h)) * 256.0 + 0.5);
+    };
+    paint_flank_onto_seabed(f, [&](int u) { return u >= 87 && u <= 90 ? row_q8_at_height(2.0 + 0.5 * (u - 87)) : q8(kSeabed1); });
+    paint_pipe(f, kSeabed2, 100, 200, 0);
+    const FrameResult& r = extract(f);
+    REQUIRE(r.status == FrameStatus::FeaturesFound);
+    const StripeProfile& s = r.stripes[0];
+    CHECK(s.pipe.first_column == 87);
+    CHECK(int{s.pipe_end_added[0]} == 13);
+    CHECK(s.pipe_end_stop[0] == PipeEndStop::Seabed);
+    CHECK(s.column_class[86] == ColumnClass::Seabed);
+    CHECK(s.column_class[88] == ColumnClass::Pipe);
+    CHECK(r.boundary.p1l.u_q8 == 87 * 256);
     CHECK(s.valid_columns == count_valid(s));
 }
 

@@ -256,12 +256,33 @@ TEST_CASE("a partly buried pipe rises out of the seabed without a jump: its ends
     REQUIRE(c->search.status == StripeStatus::PipeFound);
     // The flank meets the seabed 52 mm (208 columns) from the axis; the raised columns (10 mm up)
     // start 44.7 mm out, 29 columns inside: the ends are walked and extrapolated down to the seabed.
-    CHECK(std::abs(int{c->search.segment.first_column} - 432) <= 3);
-    CHECK(std::abs(int{c->search.segment.last_column} - 848) <= 3);
+    CHECK(std::abs(int{c->search.segment.first_column} - 432) <= 1);
+    CHECK(std::abs(int{c->search.segment.last_column} - 848) <= 1);
     CHECK(c->classes[640] == ColumnClass::Pipe);
     CHECK(c->classes[300] == ColumnClass::Seabed);
     // The seabed line is refitted without the bump: the seabed beside it lies on the line.
     CHECK(std::abs(height_q4(c->search.w[200], c->search.seabed.at(c->search.s[200]))) <= 8);  // 0.5 mm
+}
+
+TEST_CASE("a buried pipe's ends lie within a column of where its flank meets the seabed, at any burial", "[stripe][pipe]") {
+    // A pipe of radius 60 mm whose axis lies `depth` mm below the seabed (500 mm, row 670): the
+    // deeper it lies, the flatter its flank meets the seabed (at acos(depth / 60): 80 deg to 41 deg).
+    // The flank is steepest at the contact, so an extrapolation that starts high up the flank ends
+    // beyond it.
+    const double depth = GENERATE(10.0, 20.0, 30.0, 40.0, 45.0);
+    CAPTURE(depth);
+    auto c = std::make_unique<Case>();
+    for (std::uint16_t u = 0; u < 1280; ++u) {
+        const double x = (u - 640.0) / 4.0;
+        const double h = std::max(0.0, std::sqrt(std::max(0.0, 3600.0 - x * x)) - depth);
+        c->line(u, u, row_q8_at_depth(500.0 - h));
+    }
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
+    REQUIRE(c->search.status == StripeStatus::PipeFound);
+    // The first and last columns on the pipe, as the envelope's truth counts them.
+    const double half_width = 4.0 * std::sqrt(3600.0 - depth * depth);
+    CHECK(std::abs(c->search.segment.first_column - std::ceil(640.0 - half_width)) <= 1.0);
+    CHECK(std::abs(c->search.segment.last_column - std::floor(640.0 + half_width)) <= 1.0);
 }
 
 TEST_CASE("a buried pipe with a jump on one side only is not taken for a pipe running to the border", "[stripe][pipe]") {
@@ -284,6 +305,25 @@ TEST_CASE("a buried pipe with a jump on one side only is not taken for a pipe ru
     shadowed_buried_pipe(*c, 1100.0);
     find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     CHECK(c->search.status != StripeStatus::PipeFound);
+}
+
+TEST_CASE("a low, wide buried crown is found though the line through all the seabed leans on it", "[stripe][pipe]") {
+    // A 400 mm pipe buried to 12 mm below its crown, under columns 640 +- 273 (4 columns a mm):
+    // the bump fills 43 % of the stripe, and the least-squares line through the one flat piece
+    // stands about 3.5 mm above the seabed beside it, less than 10 mm below the crown.
+    auto c = std::make_unique<Case>();
+    for (std::uint16_t u = 0; u < 1280; ++u) {
+        const double x = (u - 640.0) / 4.0;
+        const double h = std::max(0.0, std::sqrt(std::max(0.0, 40000.0 - x * x)) - 188.0);
+        c->line(u, u, row_q8_at_depth(500.0 - h));
+    }
+    find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
+    REQUIRE(c->search.piece_count == 1);
+    REQUIRE(c->search.status == StripeStatus::PipeFound);
+    const double half_width = 4.0 * std::sqrt(40000.0 - 188.0 * 188.0);
+    CHECK(std::abs(c->search.segment.first_column - std::ceil(640.0 - half_width)) <= 1.0);
+    CHECK(std::abs(c->search.segment.last_column - std::floor(640.0 + half_width)) <= 1.0);
+    CHECK(std::abs(height_q4(c->search.w[100], c->search.seabed.at(c->search.s[100]))) <= 8);  // 0.5 mm
 }
 
 TEST_CASE("a bump lower than min_pipe_height_mm is no buried pipe", "[stripe][pipe]") {

@@ -119,6 +119,7 @@ PipeEndStop walk(const image::ImageView& image, RowRange region, const triangula
     PipeEndStop failure = PipeEndStop::NotRun;
     int gap = 0;
     int on_line = 0;  // seabed_open: consecutive columns on the seabed line, skipped
+    int foot = 0;     // columns taken below the seabed tolerance (the flank's foot)
     const std::int32_t max_columns = settings.seabed_open ? settings.max_open_columns : settings.max_columns;
     for (std::int32_t step = 1;; ++step) {
         const std::int32_t u = end + dir * step;
@@ -160,7 +161,8 @@ PipeEndStop walk(const image::ImageView& image, RowRange region, const triangula
             // Q4 mm: |height| < 2^20 within the depth range.
             const std::int32_t height = height_q4(w, search.seabed.at(s));
             const std::int32_t tolerance = 16 * std::int32_t{settings.seabed_tolerance_mm};
-            if (!settings.seabed_open && height < tolerance) {
+            if (!settings.seabed_open && height < tolerance &&
+                (height < std::int32_t{settings.foot_height_q4} || ++foot > settings.max_foot_columns)) {
                 return failure != PipeEndStop::NotRun ? failure : PipeEndStop::Seabed;
             }
             if (settings.seabed_open && height < tolerance && height > -tolerance) {

@@ -317,12 +317,14 @@ std::uint16_t flank_foot(const PipeSearch& search, const std::int32_t* height, s
 }
 
 // Where a buried pipe's surface meets the seabed beyond a run end (step -1: leftwards): the walk
-// follows the falling flank while its smoothed height stays at least 2 mm, then extrapolates the
-// fall from 6 mm to 2 mm on to 0 mm (at most 16 columns). The raised run starts min_pipe_height_mm
-// up the flank, which on a pipe half buried lies tens of columns inside the silhouette.
+// follows the falling flank while its smoothed height stays at least 1 mm, then extrapolates the
+// fall from 4 mm to 1 mm on to 0 mm (at most 16 columns). The raised run starts min_pipe_height_mm
+// up the flank, which on a pipe half buried lies tens of columns inside the silhouette. The flank
+// is steepest at the contact (a circle cut by the seabed plane), so the extrapolation overshoots
+// by more the higher up it starts: at 6 mm to 2 mm it put the ends 2 columns outside.
 std::uint16_t contact_column(const PipeSearch& search, const std::int32_t* height, std::uint16_t end, int step) {
-    constexpr std::int32_t kHigh = 6 * 16, kLow = 2 * 16;  // Q4 mm
-    constexpr int kMaxWalk = 128, kMaxExtrapolation = 16;
+    constexpr std::int32_t kHigh = 4 * 16, kLow = 1 * 16;  // Q4 mm
+    constexpr int kMaxWalk = 320, kMaxExtrapolation = 16;  // a shallow contact is walked far
     int u = end, at_high = end, at_low = end;
     for (int k = 0; k < kMaxWalk; ++k) {
         const int next = u + step;
@@ -333,8 +335,8 @@ std::uint16_t contact_column(const PipeSearch& search, const std::int32_t* heigh
         if (h >= kHigh) at_high = u;
         at_low = u;
     }
-    const int fall = (at_low - at_high) * step;  // columns from 6 mm down to 2 mm, >= 0
-    int extra = fall / 2;                        // 2 mm more at the same rate
+    const int fall = (at_low - at_high) * step;  // columns from 4 mm down to 1 mm, >= 0
+    int extra = fall / 3;                        // 1 mm more at the same rate
     extra = extra > kMaxExtrapolation ? kMaxExtrapolation : extra;
     int contact = at_low + step * extra;
     // Only onto columns with a centre on the sheet: the boundary point keeps that column's row.
@@ -355,6 +357,42 @@ void set_piece_class(PipeSearch& search, std::uint8_t i, PieceClass piece_class,
     }
 }
 
+// A quick look over `line` in the flat pieces, every 4th column, so that a frame without a pipe
+// pays a quarter of the heights: is there a run raised at least `raised` (Q4 mm; a run of
+// min_pipe_columns has min_pipe_columns / 4 of them raised), or half as high, and how far behind
+// the line lies the farthest column (Q4 mm, <= 0; 0 if none lies behind it)?
+struct QuickLook {
+    bool raised_run = false;
+    bool half_raised_run = false;
+    std::int32_t deepest = 0;
+};
+QuickLook quick_look(const PipeSearch& search, const SeabedLine& line, const PieceSettings& settings, std::int32_t raised) {
+    const int needed = settings.min_pipe_columns / 4 > 1 ? settings.min_pipe_columns / 4 : 1;
+    QuickLook look;
+    for (std::uint8_t i = 0; i < search.piece_count; ++i) {
+        const StripePiece& piece = search.pieces[i];
+        if (!flat(piece)) continue;
+        int in_a_row = 0, half_in_a_row = 0;
+        for (int u = piece.first; u <= piece.last; u += 4) {
+            const auto cu = static_cast<std::size_t>(u);
+            if (!search.on_sheet[cu]) {
+                in_a_row = half_in_a_row = 0;
+                continue;
+            }
+            const std::int32_t h = height_q4(search.w[cu], line.at(search.s[cu]));
+            look.deepest = h < look.deepest ? h : look.deepest;
+            half_in_a_row = 2 * h >= raised ? half_in_a_row + 1 : 0;
+            look.half_raised_run = look.half_raised_run || half_in_a_row >= needed;
+            in_a_row = h >= raised ? in_a_row + 1 : 0;
+            if (in_a_row >= needed) {
+                look.raised_run = true;
+                return look;
+            }
+        }
+    }
+    return look;
+}
+
 // A partly buried pipe rises out of the seabed without a jump: its stripe stays one piece with the
 // seabed around it, and no piece is raised. Within the flat pieces, the widest run of raised
 // columns is the pipe, measured from the seabed line refitted without it; with that line no flat
@@ -373,23 +411,30 @@ bool find_buried_segment(PipeSearch& search, const SeabedLine* own, const PieceS
         }
         line = line_of(all);
     }
-    // A quick look first (every 4th column: a run of min_pipe_columns has min_pipe_columns / 4 of
-    // them raised), so that a frame without a pipe pays a quarter of the heights.
     const std::int32_t raised = 16 * std::int32_t{settings.min_pipe_height_mm};
-    const int needed = settings.min_pipe_columns / 4 > 1 ? settings.min_pipe_columns / 4 : 1;
-    bool candidate = false;
-    for (std::uint8_t i = 0; i < search.piece_count && !candidate; ++i) {
-        const StripePiece& piece = search.pieces[i];
-        if (!flat(piece)) continue;
-        int in_a_row = 0;
-        for (int u = piece.first; u <= piece.last && !candidate; u += 4) {
-            const auto cu = static_cast<std::size_t>(u);
-            const bool up = search.on_sheet[cu] && height_q4(search.w[cu], line.at(search.s[cu])) >= raised;
-            in_a_row = up ? in_a_row + 1 : 0;
-            candidate = in_a_row >= needed;
+    QuickLook look = quick_look(search, line, settings, raised);
+    // A pipe buried nearly to its crown is a low bump that may fill half the image: the line
+    // through all the flat pieces leans on it, lifted over the seabed beside it and tilted, and the
+    // crown no longer stands min_pipe_height_mm above it. Nothing lies behind the seabed, so the
+    // columns on or behind the line are the seabed's: refit to those (every 4th), at most twice;
+    // only where a run stands half min_pipe_height_mm above the line or the seabed lies that far
+    // behind it somewhere (a seabed alone fits its line and pays nothing more).
+    const bool leaning = look.half_raised_run || 2 * look.deepest <= -raised;
+    for (int pass = 0; pass < 2 && leaning && !look.raised_run; ++pass) {
+        Sums behind;
+        for (std::uint8_t i = 0; i < search.piece_count; ++i) {
+            const StripePiece& piece = search.pieces[i];
+            if (!flat(piece)) continue;
+            for (int u = piece.first; u <= piece.last; u += 4) {
+                const auto cu = static_cast<std::size_t>(u);
+                if (search.on_sheet[cu] && height_q4(search.w[cu], line.at(search.s[cu])) <= 0) behind.add(search.s[cu], search.w[cu]);
+            }
         }
+        if (behind.n < std::int64_t{settings.min_pipe_columns}) return false;  // too little seabed to refit to
+        line = line_of(behind);
+        look = quick_look(search, line, settings, raised);
     }
-    if (!candidate) return false;
+    if (!look.raised_run) return false;
     std::int32_t* const height = search.height.data();
     PipeSegment run{};
     column_heights(search, line, height);

@@ -30,6 +30,12 @@ struct EndSettings {
     std::uint8_t min_excess = 12;
     std::uint16_t max_offset_q8 = 768;    // 1/256 px: a centre farther from the extrapolated row is off the curve
     std::uint8_t seabed_tolerance_mm = 4; // a centre within this of the seabed line is the seabed
+    // A flank that comes down to the seabed line (a buried pipe, or a lower flank the camera sees)
+    // ends where it meets the seabed, not where it drops below seabed_tolerance_mm: below that the
+    // walk goes on while the centre stands at least foot_height_q4 (Q4 mm) above the line, for at
+    // most max_foot_columns columns.
+    std::uint8_t foot_height_q4 = 16;
+    std::uint8_t max_foot_columns = 8;
     std::uint16_t min_depth_mm = 250;     // the depth range of a centre on the sheet
     std::uint16_t max_depth_mm = 1200;
     // The seabed's laser is open (Attribution::SeabedAmbiguous): the seabed line may be the other
