@@ -542,6 +542,7 @@ TEST_CASE("Centres: the core is within 1/64 px of the double-precision centre, i
             int walked = 0;         // added by the core's walk to the pipe's silhouette ends
             int walked_off_sheet = 0;  // of those, off the sheet in the reference (the core took its own centre)
             int silhouette = 0;        // the walk's last columns: boundary points without a profile centre
+            int faint = 0;             // the walk's faint columns and the one inside them: no profile centre
             int valid = 0;
             double worst = 0.0;
             for (std::size_t u = 0; u < r.columns.size(); ++u) {
@@ -559,6 +560,16 @@ TEST_CASE("Centres: the core is within 1/64 px of the double-precision centre, i
                 if (by_walk && (u == s.pipe.first_column || u == s.pipe.last_column)) {
                     ++silhouette;
                     walked_off_sheet += r.columns[u].state == ColumnState::Valid && !r.columns[u].on_sheet ? 1 : 0;
+                    continue;
+                }
+                // Faint columns the walk took (below min_centre_excess), and the column just inside
+                // them (the segment's end before the walk among them), move the end but give no centre.
+                const bool walked_first = s.pipe_segment_known() && s.pipe_end_added[0] > 0 && u >= s.pipe.first_column &&
+                                          u <= std::size_t{s.pipe.first_column} + s.pipe_end_added[0];
+                const bool walked_last = s.pipe_segment_known() && s.pipe_end_added[1] > 0 && u <= s.pipe.last_column &&
+                                         u + s.pipe_end_added[1] >= s.pipe.last_column;
+                if ((walked_first || walked_last) && !core_valid && reference_valid) {
+                    ++faint;
                     continue;
                 }
                 if (!core_valid && reference_valid && s.pieces_behind_seabed > 0) {
@@ -589,7 +600,7 @@ TEST_CASE("Centres: the core is within 1/64 px of the double-precision centre, i
                                   << s.columns_off_sheet << ", OpenCV " << r.columns_off_sheet << "; "
                                   << int{s.pieces_behind_seabed} << " pieces (" << behind_seabed
                                   << " columns) behind the seabed; " << walked << " columns added by the walk to the ends, "
-                                  << silhouette << " silhouette columns");
+                                  << silhouette << " silhouette columns, " << faint << " faint ones");
             CHECK(mismatch_count == 0);
             CHECK(s.valid_columns == valid + walked);
             CHECK(s.columns_off_sheet + walked_off_sheet == r.columns_off_sheet);

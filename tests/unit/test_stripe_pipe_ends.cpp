@@ -120,6 +120,47 @@ TEST_CASE("the pipe's dim flank columns reach the true silhouette ends", "[strip
     CHECK(r.stripes[1].pipe_end_stop[1] == PipeEndStop::Faded);
 }
 
+TEST_CASE("a flank that fades to a few DN is walked to its end; its faintest columns give no centre", "[stripe][pipe_ends]") {
+    // A dim stripe, as in turbid water (40 DN over the background: the walk's threshold follows
+    // the contrast down to 6 DN). Laser 1's flank on columns 99..93 (k = 1..7 outside the top)
+    // dims towards the silhouette: tent peaks 24, 20, 16, 12, 8, 5 and 4 DN, whose 3-row sums stand
+    // 54, 44, 35, 27, 17, 9 and 8 DN over the background. At 12 DN the walk stopped at column 95.
+    constexpr std::int32_t kFlank[] = {24, 20, 16, 12, 8, 5, 4};
+    constexpr std::int32_t kTurbid = 40;
+    FramePainter f(kWidth, kHeight, 8);
+    for (int u = 0; u < kWidth; ++u) {
+        const auto cu = static_cast<std::uint16_t>(u);
+        const int outside = u < 100 ? 100 - u : (u > 200 ? u - 200 : 0);
+        if (outside == 0) {
+            f.tent(cu, q8(kSeabed1 - kRaise), 3, kTurbid);
+        } else if (outside <= 7) {
+            f.tent(cu, q8(kSeabed1 - kRaise + 2 * outside), 3, kFlank[outside - 1]);
+        } else if (outside > 11) {
+            f.tent(cu, q8(kSeabed1), 3, kTurbid);
+        }
+    }
+    paint_pipe(f, kSeabed2, 100, 200, 0);
+    const FrameResult& r = extract(f);
+    REQUIRE(r.status == FrameStatus::FeaturesFound);
+    const StripeProfile& s = r.stripes[0];
+    CHECK(s.pipe.first_column == 93);
+    CHECK(s.pipe.last_column == 207);
+    CHECK(s.pipe_end_stop[0] == PipeEndStop::Faded);
+    CHECK(r.boundary.p1l.u_q8 == 93 * 256);
+    CHECK(std::abs(r.boundary.p1l.v_q8 - q8(kSeabed1 - kRaise + 14)) <= 64);  // 1/4 px
+    // Columns 93 and 94 (9 and 8 DN: below min_centre_excess) and 95, the column just inside them,
+    // give no centre; 96 does.
+    for (const int u : {93, 94, 95, 205, 206, 207}) {
+        INFO("column " << u);
+        CHECK(s.column_class[static_cast<std::size_t>(u)] == ColumnClass::None);
+    }
+    CHECK(s.column_class[96] == ColumnClass::Pipe);
+    CHECK(s.column_class[204] == ColumnClass::Pipe);
+    CHECK(s.valid_columns == count_valid(s));
+    INFO("Otsu threshold " << int{s.threshold} << " over background " << int{s.background});
+    CHECK(s.threshold - s.background < 4 * 12);  // a contrast that lowers the threshold
+}
+
 TEST_CASE("the walk stops on the seabed line where the flank meets the seabed", "[stripe][pipe_ends]") {
     FramePainter f(kWidth, kHeight, 8);
     // Laser 1's flank comes down to the seabed stripe at column 90; no shadow there.

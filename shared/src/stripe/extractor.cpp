@@ -368,6 +368,13 @@ void StripeExtractor::find_pipe_ends(const image::ImageView& frame, const Stripe
         end_settings.min_depth_mm = settings_.min_depth_mm;
         end_settings.max_depth_mm = settings_.max_depth_mm;
         end_settings.seabed_open = seabed_laser_open;
+        // The threshold follows the stripe's contrast (a quarter of Otsu's margin over the
+        // background, from min_excess to min_centre_excess): a dim stripe in turbid water fades to
+        // a few DN before the silhouette, and a bright one spills that much into the column beyond.
+        const std::int32_t margin = (std::int32_t{profile.threshold} - std::int32_t{profile.background}) / 4;
+        end_settings.min_excess = static_cast<std::uint8_t>(
+            margin < end_settings.min_excess ? end_settings.min_excess
+                                             : (margin > end_settings.min_centre_excess ? end_settings.min_centre_excess : margin));
         PipeEnds ends;
         // The walk stays in the band of the segment's first column (the other band's rows are the
         // other laser's stripe's).

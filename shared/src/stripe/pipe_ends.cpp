@@ -37,6 +37,7 @@ struct History {
 struct Candidate {
     std::int32_t v_q8 = 0;
     std::uint8_t peak = 0;
+    bool faint = false;  // below min_centre_excess: the end moves, the profile gets no centre
 };
 
 // The stripe cross-section in column u within search_rows of row `row`: the local maximum of the
@@ -69,9 +70,11 @@ bool cross_section(const image::ImageView& image, std::int32_t u, std::int32_t r
     // the image is noisy: 4 x (3-row sum - 3 x background mean) >= 4 x (min_excess + spread); all
     // terms < 2^12.
     const std::int32_t spread = abs32(a - b) + abs32(d - e);
-    if (4 * best_sum - 3 * background4 < 4 * (std::int32_t{settings.min_excess} + spread)) {
+    const std::int32_t excess = 4 * best_sum - 3 * background4;
+    if (excess < 4 * (std::int32_t{settings.min_excess} + spread)) {
         return false;
     }
+    out.faint = excess < 4 * (std::int32_t{settings.min_centre_excess} + spread);
     const std::int32_t background = (background4 + 2) / 4;
     const std::int32_t lo = best - c;
     std::int32_t sum_w = 0;   // <= 17 rows x 255 < 2^13
@@ -120,6 +123,7 @@ PipeEndStop walk(const image::ImageView& image, RowRange region, const triangula
     int gap = 0;
     int on_line = 0;  // seabed_open: consecutive columns on the seabed line, skipped
     int foot = 0;     // columns taken below the seabed tolerance (the flank's foot)
+    std::int32_t last_taken = end;
     const std::int32_t max_columns = settings.seabed_open ? settings.max_open_columns : settings.max_columns;
     for (std::int32_t step = 1;; ++step) {
         const std::int32_t u = end + dir * step;
@@ -140,8 +144,9 @@ PipeEndStop walk(const image::ImageView& image, RowRange region, const triangula
         if (has_centre) {
             found.v_q8 = centres.v_q8[cu];
             found.peak = centres.peak[cu];
-        } else if (!cross_section(image, u, row, settings, found)) {
-            stop = PipeEndStop::Faded;
+        } else if (!cross_section(image, u, row, settings, found) ||
+                   (found.faint && abs32(found.v_q8 - predicted) > settings.max_faint_offset_q8)) {
+            stop = PipeEndStop::Faded;  // nothing, or a faint peak off the curve: noise
         } else if (abs32(found.v_q8 - predicted) > settings.max_offset_q8) {
             stop = PipeEndStop::OffCurve;
         }
@@ -184,7 +189,11 @@ PipeEndStop walk(const image::ImageView& image, RowRange region, const triangula
         search.on_sheet[cu] = true;
         search.s[cu] = s;
         search.w[cu] = w;
-        classes[cu] = ColumnClass::Pipe;
+        classes[cu] = found.faint ? ColumnClass::None : ColumnClass::Pipe;
+        // The column just inside a faint one is the one the stripe left at min_centre_excess: as
+        // the walk's last column there, it would have been dropped (mixed with what lies beyond).
+        if (found.faint) classes[static_cast<std::size_t>(last_taken)] = ColumnClass::None;
+        last_taken = u;
         if (dir < 0) {
             search.segment.first_column = static_cast<std::uint16_t>(u);
         } else {

@@ -26,8 +26,19 @@ struct EndSettings {
     std::uint8_t centre_rows = 4;         // rows either side of the peak in the gray-gravity centre
     // The cross-section's 3-row sum at its peak must exceed 3 x the local background (the mean of
     // the 4 pixels 2 and 3 rows beyond the centre window, both sides) by this much plus the
-    // background's spread (the two neighbouring pairs' differences), DN.
-    std::uint8_t min_excess = 12;
+    // background's spread (the two neighbouring pairs' differences), DN. The extractor sets it
+    // from the stripe's contrast, between 6 and min_centre_excess: in turbid water the flank fades
+    // to a few DN before the silhouette (at 12 DN the ends stayed 1-3 columns inside), while a
+    // bright stripe spills that much into the column beyond its silhouette.
+    std::uint8_t min_excess = 6;
+    // A column taken with less excess than this (plus the spread) moves the end but gives no
+    // centre, nor does the column just inside it: the gray-gravity centre of so faint a
+    // cross-section is too rough for the profile (keeping them raised the clean images' centre RMS
+    // from 0.016 to 0.020 px).
+    std::uint8_t min_centre_excess = 12;
+    // A faint cross-section must lie this near the extrapolated row (1/256 px): noise peaks
+    // anywhere within the search rows, so a faint peak off the curve is noise more likely.
+    std::uint16_t max_faint_offset_q8 = 256;
     std::uint16_t max_offset_q8 = 768;    // 1/256 px: a centre farther from the extrapolated row is off the curve
     std::uint8_t seabed_tolerance_mm = 4; // a centre within this of the seabed line is the seabed
     // A flank that comes down to the seabed line (a buried pipe, or a lower flank the camera sees)
