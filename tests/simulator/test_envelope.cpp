@@ -145,6 +145,23 @@ TEST_CASE("envelope: a reduced sweep over both mountings holds the product's bou
     }
 }
 
+// The paper's parallel lasers hold every bound on half of every sweep's frames (290 expected
+// frames, seed 1; about 40 s on two cores in a release build). In ctest for the release build only
+// ("[envelope-parallel]", test envelope_parallel): under the sanitizers it would take ten minutes.
+TEST_CASE("envelope: with parallel lasers, half of every sweep's frames hold all of the product's bounds", "[envelope-parallel]") {
+    std::vector<Sweep> sweeps;
+    SweepOptions options;
+    options.scale = 0.5;
+    for (const SweepDefinition& d : sweep_definitions()) sweeps.push_back(build_sweep(d, Mounting::Parallel, options));
+    const std::vector<SweepSummary> summaries = summarise(run_sweeps(sweeps, RunOptions{}));
+    std::printf("%s\n%s", text_table(summaries).c_str(), failure_statuses(summaries).c_str());
+    const SweepSummary all = total(summaries, Mounting::Parallel);
+    REQUIRE(all.expected >= 250);  // enough frames that one miss in a hundred shows
+    check_image_bounds(all, all.clean, "clean");
+    check_image_bounds(all, all.noisy, "noisy");
+    CHECK(all.clean.centres().rms() <= kBounds.max_clean_centre_rms_px);
+}
+
 // The bounds the extraction already holds, in CI (ctest runs everything but "[envelope]"): on the
 // reduced sweep, no features where the pipe cannot be seen (both mountings, the converging one with
 // the modelled DVL hint as well) and no centre on the wrong sheet with parallel lasers. Converging
