@@ -337,16 +337,28 @@ TEST_CASE("converging sheets: a round pipe's mirror reading is a trough, so the 
     CHECK(no_cue.status == FrameStatus::StripesAmbiguous);
 }
 
+namespace {
+
+// Seabed at 665 mm, where the converging test sheets cross, sloping by `slope` mm over 1000
+// columns; a pipe of radius 50 mm with its top at 520 mm.
+slv::test::RoundPipeScene pipe_over_crossing_seabed(int slope) {
+    slv::test::RoundPipeScene scene;
+    scene.seabed_mm = 665;
+    scene.top_mm = 520;
+    scene.radius_mm = 50;
+    scene.seabed_slope_mm_per_1000_columns = slope;
+    return scene;
+}
+
+}  // namespace
+
 TEST_CASE("converging sheets: a seabed at the sheets' crossing is both lasers' stripe; the pipes are read, the seabed is not",
           "[stripe][extractor]") {
     // Seabed at 665 mm, where the sheets cross: both seabed stripes on row 512. A pipe of radius
     // 50 mm with its top at 520 mm: laser 1 at row 415, laser 2 at 608. No other reading fits (the
     // seabeds swapped with a pipe step by 145 mm), so the frame is read without a hint; the seabed's
     // centres are left out (either laser's), every pipe centre is its own laser's.
-    slv::test::RoundPipeScene scene;
-    scene.seabed_mm = 665;
-    scene.top_mm = 520;
-    scene.radius_mm = 50;
+    const slv::test::RoundPipeScene scene = pipe_over_crossing_seabed(0);
     static StripeExtractor extractor;
     const FrameResult& r = extract_round_pipe(extractor, slv::test::round_pipe_frame(scene));
     INFO(describe(r.refusal));
@@ -362,11 +374,7 @@ TEST_CASE("converging sheets: where the seabed at the crossing slopes, the two s
     // off the crossing, and the lasers' seabed stripes there lie up to 9 rows apart. On one sheet
     // the other laser's seabed stripe is a step (the envelope's seed-2 free span #23 has it raised,
     // "[envelope-safety]"). Every centre emitted is its own laser's, and no seabed centre.
-    slv::test::RoundPipeScene scene;
-    scene.seabed_mm = 665;
-    scene.top_mm = 520;
-    scene.radius_mm = 50;
-    scene.seabed_slope_mm_per_1000_columns = 12;
+    const slv::test::RoundPipeScene scene = pipe_over_crossing_seabed(12);
     static StripeExtractor extractor;
     const FrameResult& r = extract_round_pipe(extractor, slv::test::round_pipe_frame(scene));
     INFO(describe(r.refusal));

@@ -43,16 +43,24 @@ PieceSettings settings_for(std::int32_t seabed_row) {
     return s;
 }
 
-// The stripe over a pipe of radius 60 mm whose axis lies 10 mm under the seabed (500 mm, row 670),
-// centred on column `centre` (4 columns a mm), with no centre in columns 380-420 (a shadow).
-void shadowed_buried_pipe(Case& c, double centre) {
+// The height over the seabed of a pipe of radius `radius` whose axis lies `depth` under the seabed,
+// at `x` mm across from its axis (0 off the pipe).
+double buried_height(double radius, double depth, double x) {
+    return std::max(0.0, std::sqrt(std::max(0.0, radius * radius - x * x)) - depth);
+}
+
+// The stripe over such a pipe centred on column `centre` (4 columns a mm), the seabed at 500 mm
+// (row 670), in every column but [shadow_first, shadow_last].
+void buried_pipe(Case& c, double radius, double depth, double centre = 640.0, int shadow_first = 1, int shadow_last = 0) {
     for (std::uint16_t u = 0; u < 1280; ++u) {
-        if (u >= 380 && u <= 420) continue;
-        const double x = (u - centre) / 4.0;
-        const double h = std::max(0.0, std::sqrt(std::max(0.0, 3600.0 - x * x)) - 10.0);
-        c.line(u, u, row_q8_at_depth(500.0 - h));
+        if (u >= shadow_first && u <= shadow_last) continue;
+        c.line(u, u, row_q8_at_depth(500.0 - buried_height(radius, depth, (u - centre) / 4.0)));
     }
 }
+
+// The stripe over a pipe of radius 60 mm whose axis lies 10 mm under the seabed, centred on
+// column `centre`, with no centre in columns 380-420 (a shadow).
+void shadowed_buried_pipe(Case& c, double centre) { buried_pipe(c, 60.0, 10.0, centre, 380, 420); }
 
 }  // namespace
 
@@ -246,11 +254,7 @@ TEST_CASE("a partly buried pipe rises out of the seabed without a jump: its ends
     // Seabed at 500 mm (row 670); a pipe of radius 60 mm with its axis 30 mm below the seabed under
     // columns 640 +- 208 (4 columns a mm): the stripe climbs smoothly to 30 mm and back, one piece.
     auto c = std::make_unique<Case>();
-    for (std::uint16_t u = 0; u < 1280; ++u) {
-        const double x = (u - 640.0) / 4.0;
-        const double h = std::max(0.0, std::sqrt(std::max(0.0, 3600.0 - x * x)) - 30.0);
-        c->line(u, u, row_q8_at_depth(500.0 - h));
-    }
+    buried_pipe(*c, 60.0, 30.0);
     find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     REQUIRE(c->search.piece_count == 1);
     REQUIRE(c->search.status == StripeStatus::PipeFound);
@@ -272,11 +276,7 @@ TEST_CASE("a buried pipe's ends lie within a column of where its flank meets the
     const double depth = GENERATE(10.0, 20.0, 30.0, 40.0, 45.0);
     CAPTURE(depth);
     auto c = std::make_unique<Case>();
-    for (std::uint16_t u = 0; u < 1280; ++u) {
-        const double x = (u - 640.0) / 4.0;
-        const double h = std::max(0.0, std::sqrt(std::max(0.0, 3600.0 - x * x)) - depth);
-        c->line(u, u, row_q8_at_depth(500.0 - h));
-    }
+    buried_pipe(*c, 60.0, depth);
     find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     REQUIRE(c->search.status == StripeStatus::PipeFound);
     // The first and last columns on the pipe, as the envelope's truth counts them.
@@ -312,11 +312,7 @@ TEST_CASE("a low, wide buried crown is found though the line through all the sea
     // the bump fills 43 % of the stripe, and the least-squares line through the one flat piece
     // stands about 3.5 mm above the seabed beside it, less than 10 mm below the crown.
     auto c = std::make_unique<Case>();
-    for (std::uint16_t u = 0; u < 1280; ++u) {
-        const double x = (u - 640.0) / 4.0;
-        const double h = std::max(0.0, std::sqrt(std::max(0.0, 40000.0 - x * x)) - 188.0);
-        c->line(u, u, row_q8_at_depth(500.0 - h));
-    }
+    buried_pipe(*c, 200.0, 188.0);
     find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     REQUIRE(c->search.piece_count == 1);
     REQUIRE(c->search.status == StripeStatus::PipeFound);
@@ -328,11 +324,7 @@ TEST_CASE("a low, wide buried crown is found though the line through all the sea
 
 TEST_CASE("a bump lower than min_pipe_height_mm is no buried pipe", "[stripe][pipe]") {
     auto c = std::make_unique<Case>();
-    for (std::uint16_t u = 0; u < 1280; ++u) {
-        const double x = (u - 640.0) / 4.0;
-        const double h = std::max(0.0, std::sqrt(std::max(0.0, 3600.0 - x * x)) - 52.0);  // 8 mm crown
-        c->line(u, u, row_q8_at_depth(500.0 - h));
-    }
+    buried_pipe(*c, 60.0, 52.0);  // an 8 mm crown
     find_pipe_segment(c->centres, 1280, sheet(), settings_for(670), c->search, c->classes);
     CHECK(c->search.status == StripeStatus::NoPipe);
 }

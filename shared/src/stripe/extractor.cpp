@@ -371,10 +371,10 @@ void StripeExtractor::find_pipe_ends(const image::ImageView& frame, const Stripe
         // The threshold follows the stripe's contrast (a quarter of Otsu's margin over the
         // background, from min_excess to min_centre_excess): a dim stripe in turbid water fades to
         // a few DN before the silhouette, and a bright one spills that much into the column beyond.
+        // (<algorithm>'s std::clamp is not usable here: it drags in floating-point std::abs.)
         const std::int32_t margin = (std::int32_t{profile.threshold} - std::int32_t{profile.background}) / 4;
-        end_settings.min_excess = static_cast<std::uint8_t>(
-            margin < end_settings.min_excess ? end_settings.min_excess
-                                             : (margin > end_settings.min_centre_excess ? end_settings.min_centre_excess : margin));
+        const std::int32_t low = end_settings.min_excess, high = end_settings.min_centre_excess;
+        end_settings.min_excess = static_cast<std::uint8_t>(margin < low ? low : (margin > high ? high : margin));
         PipeEnds ends;
         // The walk stays in the band of the segment's first column (the other band's rows are the
         // other laser's stripe's).

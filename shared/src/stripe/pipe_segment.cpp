@@ -418,7 +418,9 @@ bool find_buried_segment(PipeSearch& search, const SeabedLine* own, const PieceS
     // crown no longer stands min_pipe_height_mm above it. Nothing lies behind the seabed, so the
     // columns on or behind the line are the seabed's: refit to those (every 4th), at most twice;
     // only where a run stands half min_pipe_height_mm above the line or the seabed lies that far
-    // behind it somewhere (a seabed alone fits its line and pays nothing more).
+    // behind it somewhere (a seabed alone fits its line and pays nothing more). The refit's sums
+    // are a pass of their own: gathered in quick_look, every frame without a pipe paid them
+    // (+14 k M7 instructions a frame).
     const bool leaning = look.half_raised_run || 2 * look.deepest <= -raised;
     for (int pass = 0; pass < 2 && leaning && !look.raised_run; ++pass) {
         Sums behind;
