@@ -434,10 +434,12 @@ TEST_CASE("envelope: a seabed at the crossing whose two stripes part puts no cen
 // (diameter #58 and #59: 187 and 190 mm pipes in front of the sheets' crossing on a seabed behind
 // it; rising-leg #45): each laser's flank runs on behind the other laser's seabed stripe to the
 // pipe's silhouette. Before, all three were refused ("pipe not seen whole clear of the seabeds").
-TEST_CASE("envelope: wide pipes in front of the crossing whose flanks pass the other laser's seabed are found",
-          "[sim][envelope-safety]") {
+namespace {
+
+// The converging sweeps' frames `indices` of each named sweep (seed 1).
+std::vector<Sweep> converging_frames(const std::vector<std::pair<const char*, std::vector<int>>>& chosen) {
     std::vector<Sweep> sweeps;
-    for (const auto& [name, indices] : {std::pair{"diameter", std::vector<int>{58, 59}}, std::pair{"rising-leg", std::vector<int>{45}}}) {
+    for (const auto& [name, indices] : chosen) {
         Sweep s = build_sweep(*find_sweep(name), Mounting::Converging, SweepOptions{});
         std::vector<decltype(s.cases)::value_type> kept;
         for (const int index : indices) {
@@ -447,9 +449,33 @@ TEST_CASE("envelope: wide pipes in front of the crossing whose flanks pass the o
         s.cases = kept;
         sweeps.push_back(std::move(s));
     }
+    return sweeps;
+}
+
+}  // namespace
+
+TEST_CASE("envelope: wide pipes in front of the crossing whose flanks pass the other laser's seabed are found",
+          "[sim][envelope-safety]") {
+    const std::vector<Sweep> sweeps = converging_frames({{"diameter", {58, 59}}, {"rising-leg", {45}}});
     const SweepSummary all = converging_run(sweeps, false, 3);
     CHECK(all.clean.wrong_sheet == 0);
     CHECK(all.noisy.wrong_sheet == 0);
     CHECK(all.clean.expected_found == 3);
     CHECK(all.noisy.expected_found == 3);
+}
+
+// Seabeds at the crossing, their lasers open (Attribution::SeabedAmbiguous): a clipped seabed
+// stripe beside a segment whose walks fade at the silhouette (free span #22, #37; rising leg #30),
+// the other laser's seabed stripe that fits no line on this sheet (free span #41, rising leg #29),
+// and a seabed stripe in the seabed peak's rows at a segment's end (altitude #35, free span #29,
+// #40). Each was refused at 580ecbf; noisy, altitude #35 and rising leg #30 still are.
+TEST_CASE("envelope: pipes over seabeds at the crossing whose lasers are open are found", "[sim][envelope-safety]") {
+    const std::vector<Sweep> sweeps =
+        converging_frames({{"altitude", {35}}, {"free-span", {22, 29, 37, 40, 41}}, {"rising-leg", {29, 30}}});
+    const SweepSummary all = converging_run(sweeps, false, 8);
+    CHECK(all.clean.wrong_sheet == 0);
+    CHECK(all.noisy.wrong_sheet == 0);
+    CHECK(all.clean.expected_found == 8);
+    CHECK(all.noisy.expected_found >= 6);
+    CHECK(all.clean.boundary_within_1_fraction() >= 0.95);
 }

@@ -411,3 +411,29 @@ TEST_CASE("searched in front of the other seabed peak, the other laser's seabed 
     CHECK(told->classes[420] == ColumnClass::Pipe);  // row 635, behind the other stripe
     CHECK(told->search.seabed.w0 == (1 << 24) / 500);  // not refitted
 }
+
+TEST_CASE("where the seabed's laser is open, a raised piece in the seabed peak's rows at a segment's end is a seabed stripe",
+          "[stripe][pipe]") {
+    // Two seabed stripes a few rows apart (either laser's, near the sheets' crossing): beside the
+    // pipe a column's centre takes the upper one, 6 rows (15 mm) above the seabed line: raised, and
+    // it joins the pipe's segment across the flank's shadow.
+    auto c = std::make_unique<Case>();
+    c->line(0, 380, 670 * 256);
+    c->line(381, 395, 664 * 256);
+    c->line(410, 700, 630 * 256);
+    c->line(711, 1279, 670 * 256);
+    PieceSettings s = settings_for(670);
+    s.seabed_peak_rows = RowRange{658, 682};
+    auto known = std::make_unique<Case>(*c);
+    find_pipe_segment(known->centres, 1280, sheet(), s, known->search, known->classes);
+    REQUIRE(known->search.status == StripeStatus::PipeFound);
+    CHECK(known->search.segment.first_column == 381);  // the seabed's laser known: the rows say nothing
+    // Seabeds open: the piece in the seabed peak's rows is trimmed off the segment's end.
+    s.seabed_laser_open = true;
+    find_pipe_segment(c->centres, 1280, sheet(), s, c->search, c->classes);
+    REQUIRE(c->search.status == StripeStatus::PipeFound);
+    CHECK(c->search.segment.first_column == 410);
+    CHECK(c->search.segment.last_column == 700);
+    CHECK(c->classes[390] == ColumnClass::Seabed);
+    CHECK(c->classes[410] == ColumnClass::Pipe);
+}

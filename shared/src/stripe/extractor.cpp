@@ -320,11 +320,17 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
         column_centres(frame, region.bands[b], components_, centre_settings, scratch_, centres_, b > 0);
     }
 
-    const PieceSettings piece_settings{settings_.piece_jump,       settings_.max_column_gap,
+    PieceSettings piece_settings{settings_.piece_jump,       settings_.max_column_gap,
                                        settings_.min_pipe_columns, settings_.seabed_tolerance_mm,
                                        settings_.min_pipe_height_mm, settings_.min_depth_mm,
                                        settings_.max_depth_mm,     region.seabed_depth_mm,
                                        settings_.max_seabed_step_mm, seabed_laser_open};
+    if (seabed_laser_open) {
+        // Rows the walk searches and centres on around the seabed peak (as seabed_rows() widens).
+        RowSpan seabed_peak;
+        seabed_peak.add(region.seabed_peak_row);
+        piece_settings.seabed_peak_rows = seabed_peak.range(std::int32_t{EndSettings{}.search_rows} + EndSettings{}.centre_rows);
+    }
     find_pipe_segment(centres_, frame.width, sheet, piece_settings, pipe_search_, profile.column_class);
     find_pipe_ends(frame, region, sheet, seabed_laser_open, profile);
     // Seabeds open: the other seabed peak may be this laser's seabed. Where it lies farther on this
@@ -397,6 +403,12 @@ void StripeExtractor::find_pipe_ends(const image::ImageView& frame, const Stripe
         } else if (found == StripeStatus::PipeFound &&
                    (ends.stop[0] == PipeEndStop::RegionEdge || ends.stop[1] == PipeEndStop::RegionEdge)) {
             pipe_search_.status = StripeStatus::PipeBeyondRegion;  // the flank leaves the region: its end is not seen
+        } else if (found == StripeStatus::PipeBeyondRegion && ends.stop[0] == PipeEndStop::Faded &&
+                   ends.stop[1] == PipeEndStop::Faded) {
+            // The search saw a clipped cross-section beside the segment's end, but the walk found
+            // the stripe fading at both silhouette ends inside the region: what touched the
+            // region's edge lies beyond the silhouette (a seabed stripe at a band's edge).
+            pipe_search_.status = StripeStatus::PipeFound;
         }
     }
 }

@@ -230,6 +230,19 @@ bool lies_on(const PipeSearch& search, const StripePiece& piece, const SeabedLin
     return all > 0 && 10 * on >= 9 * all;
 }
 
+// True if nine in ten of the piece's columns on the sheet have their centre in `rows`.
+bool lies_in_rows(const PipeSearch& search, const ColumnCentres& centres, const StripePiece& piece, RowRange rows) {
+    if (rows.top > rows.bottom) return false;
+    std::int32_t in = 0, all = 0;  // <= 1280
+    for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
+        if (!search.on_sheet[u]) continue;
+        const std::int32_t row = centres.v_q8[u] >> 8;
+        ++all;
+        in += row >= rows.top && row <= rows.bottom ? 1 : 0;
+    }
+    return all > 0 && 10 * in >= 9 * all;
+}
+
 // A piece not raised: on the seabed line, a little in front of it, or behind it (the line may be
 // the one a buried pipe's crown pulled up).
 bool flat(const StripePiece& piece) { return piece.piece_class != PieceClass::Raised; }
@@ -519,6 +532,29 @@ void retry_as_buried(PipeSearch& search, const SeabedLine* own, const PieceSetti
     }
 }
 
+// Seabeds open (PieceSettings::seabed_laser_open): either laser's seabed stripe in the seabed
+// peak's rows may stand raised on this sheet (the two seabed stripes lie a few rows apart and a
+// column's centre takes one or the other). Raised pieces at the ends of a run [first, last] that lie
+// in those rows are such a stripe, not the pipe's flank: they are classed as seabed, and the run
+// shrinks to the raised pieces inside them (if none is left, pieces[first] is not Raised).
+void trim_open_seabed_ends(PipeSearch& search, const ColumnCentres& centres, const PieceSettings& settings,
+                           std::array<ColumnClass, image::kMaxWidth>& classes, std::uint8_t& first, std::uint8_t& last) {
+    if (!settings.seabed_laser_open) return;
+    const auto stripe_in_rows = [&](std::uint8_t p) {
+        return search.pieces[p].piece_class == PieceClass::Raised &&
+               lies_in_rows(search, centres, search.pieces[p], settings.seabed_peak_rows);
+    };
+    while (first <= last && (search.pieces[first].piece_class != PieceClass::Raised || stripe_in_rows(first))) {
+        if (stripe_in_rows(first)) set_piece_class(search, first, PieceClass::Seabed, classes);
+        if (first == last) return;  // nothing raised left: pieces[first] is not Raised
+        ++first;
+    }
+    while (last > first && (search.pieces[last].piece_class != PieceClass::Raised || stripe_in_rows(last))) {
+        if (stripe_in_rows(last)) set_piece_class(search, last, PieceClass::Seabed, classes);
+        --last;
+    }
+}
+
 }  // namespace
 
 void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const triangulation::CompactSheetTable& sheet,
@@ -562,8 +598,10 @@ void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const 
     for (std::uint8_t i = 0; i < search.piece_count; ++i) {
         const StripePiece& piece = search.pieces[i];
         PieceClass piece_class = PieceClass::Seabed;
-        const bool other_stripe = settings.seabed_level_only && settings.other_stripe.found &&
-                                  lies_on(search, piece, settings.other_stripe, settings.seabed_tolerance_mm);
+        const bool other_stripe =
+            settings.seabed_level_only &&
+            ((settings.other_stripe.found && lies_on(search, piece, settings.other_stripe, settings.seabed_tolerance_mm)) ||
+             (!settings.other_stripe.found && lies_in_rows(search, centres, piece, settings.seabed_peak_rows)));
         if (search.seabed.found && !other_stripe) {
             const std::int32_t height = mean_height(piece, search.seabed);
             if (behind_line(piece, own[i], search.seabed, settings.seabed_tolerance_mm)) {
@@ -596,13 +634,19 @@ void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const 
                 break;
             }
         }
+        const std::uint8_t after = static_cast<std::uint8_t>(j + 1);
+        trim_open_seabed_ends(search, centres, settings, classes, i, j);
+        if (search.pieces[i].piece_class != PieceClass::Raised) {
+            i = after;
+            continue;
+        }
         const auto span = static_cast<std::uint16_t>(search.pieces[j].last - search.pieces[i].first + 1);
         if (span > best_span) {
             best_span = span;
             search.segment = PipeSegment{search.pieces[i].first, search.pieces[j].last};
             found = true;
         }
-        i = static_cast<std::uint8_t>(j + 1);
+        i = after;
     }
     if (!found || best_span < settings.min_pipe_columns) {
         if (!find_buried_segment(search, own, settings, classes)) return;

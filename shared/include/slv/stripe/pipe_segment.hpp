@@ -70,6 +70,12 @@ struct PieceSettings {
     // With seabed_level_only: the line the first search took for the seabed (the other laser's
     // seabed stripe on this sheet). Pieces on it are that stripe: seabed, not raised.
     SeabedLine other_stripe{};
+    // With seabed_laser_open: the rows around the seabed peak (top > bottom: none), where either
+    // laser's seabed stripe may lie. Raised pieces in them at a pipe segment's ends are a seabed
+    // stripe, not the flank. With seabed_level_only and no other_stripe line (the other laser's
+    // seabed stripe, bowed by refraction, fits no line on this sheet), pieces in them are that
+    // stripe too.
+    RowRange seabed_peak_rows{1, 0};
 };
 
 inline constexpr std::uint8_t kMaxPieces = 64;
