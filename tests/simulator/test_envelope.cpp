@@ -479,3 +479,14 @@ TEST_CASE("envelope: pipes over seabeds at the crossing whose lasers are open ar
     CHECK(all.noisy.expected_found >= 6);
     CHECK(all.clean.boundary_within_1_fraction() >= 0.95);
 }
+
+// A pipe just short of the crossing whose two tops make two peaks: the reading that takes them
+// ties with one that takes the seabed stripes for the pipes; those do not bulge (altitude #44).
+TEST_CASE("envelope: a crossing-ways reading that ties with a flat rival is decided by the cross-sections", "[sim][envelope-safety]") {
+    const SweepSummary all = converging_run(converging_frames({{"altitude", {44}}}), false, 1);
+    CHECK(all.clean.wrong_sheet == 0);
+    CHECK(all.noisy.wrong_sheet == 0);
+    CHECK(all.clean.expected_found == 1);
+    CHECK(all.noisy.expected_found == 1);
+    CHECK(all.clean.boundary_within_1_fraction() >= 0.95);
+}

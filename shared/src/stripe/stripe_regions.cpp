@@ -431,6 +431,18 @@ bool crossing_ways_are_troughs(const Hypothesis& h, const PeakDepths& d, CrossSe
     return true;
 }
 
+// True if every contender that gives some peak to the other laser than `chosen` does has a pipe
+// that can be judged and bulges less than min_pipe_bulge_q8 (none: true).
+bool rivals_are_troughs(const Hypothesis* hypotheses, int n, int chosen, std::uint8_t count, const auto& contender,
+                        const PeakDepths& d, CrossSections& sections, const ExtractionSettings& s) {
+    for (int i = 0; i < n; ++i) {
+        if (i == chosen || !contender(i) || !conflict(hypotheses[i], hypotheses[chosen], count)) continue;
+        const std::int32_t b = sections.bulge_q8(hypotheses[i], d);
+        if (b < 0 || b >= std::int32_t{s.min_pipe_bulge_q8}) return false;
+    }
+    return true;
+}
+
 // Largest distance of the hypothesis' seabed depths from the hint, or -1 if the hint says nothing.
 std::int32_t hint_deviation(const Hypothesis& h, const PeakDepths& d, const DepthHint& hint) {
     std::int32_t worst = -1;
@@ -634,14 +646,19 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
     }
     // A pipe near the sheets' crossing: its peaks could be shared out the other way, interleaving
     // the lasers' rows (the pipe on the near side of the crossing, the stripes crossing). That way
-    // makes a pipe a trough where the reading's pipes bulge: the cross-sections decide.
-    if (!rival && hypotheses[best].crossing_ways_only && image != nullptr) {
+    // makes a pipe a trough where the reading's pipes bulge: the cross-sections decide. A rival
+    // reading must have a pipe that bulges less too (the seabed stripes taken for the pipes).
+    if (image != nullptr) {
         CrossSections sections{*image, peaks, count, footprints, geometry, settings.min_contrast, {}, {}};
-        if (crossing_ways_are_troughs(hypotheses[best], d, sections, settings)) {
-            out.other_readings = count_others(best);
-            out.status = Attribution::ResolvedByCrossSection;
-            build_regions(hypotheses[best], peaks, count, d, settings, out);
-            return out;
+        for (int i = 0; i < n; ++i) {
+            if (!contender(i) || !hypotheses[i].crossing_ways_only) continue;
+            if (crossing_ways_are_troughs(hypotheses[i], d, sections, settings) &&
+                rivals_are_troughs(hypotheses, n, i, count, contender, d, sections, settings)) {
+                out.other_readings = count_others(i);
+                out.status = Attribution::ResolvedByCrossSection;
+                build_regions(hypotheses[i], peaks, count, d, settings, out);
+                return out;
+            }
         }
     }
     // A seabed at the sheets' crossing is both lasers' stripe, and no other reading rivals: the
