@@ -14,7 +14,7 @@ SECTIONS
     . += __stack_size;
     . = ALIGN(8);
     __stack_top = .;
-  } > RAM
+  } > RAM AT > RAM :ram
 
-  .ext_ram (NOLOAD) : ALIGN(32) { *(.ext_ram .ext_ram.*) } > PSRAM
+  .ext_ram (NOLOAD) : ALIGN(32) { *(.ext_ram .ext_ram.*) } > PSRAM AT > PSRAM :ext
 }

@@ -2,9 +2,20 @@
    RAM by reset.c, .bss zeroed by the C runtime's _start. */
 ENTRY(Reset_Handler)
 
+/* Program headers by hand: left to itself the linker puts .bss in .data's segment, whose physical
+   address is .data's load address in FLASH, and a loader that zero-fills a segment at its physical
+   address (QEMU's) then clears FLASH and beyond (the code region is 4 MB) instead of RAM. */
+PHDRS
+{
+  flash PT_LOAD;  /* code, constants, .data's load image */
+  data PT_LOAD;   /* .data at its RAM address, loaded from FLASH */
+  ram PT_LOAD;    /* NOLOAD sections in on-chip RAM, at their RAM address (AT > RAM) */
+  ext PT_LOAD;    /* NOLOAD sections in external RAM (the image's frame buffers) */
+}
+
 SECTIONS
 {
-  .isr_vector : { KEEP(*(.isr_vector)) } > FLASH
+  .isr_vector : { KEEP(*(.isr_vector)) } > FLASH :flash
 
   .text :
   {
@@ -53,7 +64,7 @@ SECTIONS
     *(.tm_clone_table)
     . = ALIGN(8);
     __data_end__ = .;
-  } > RAM AT > FLASH
+  } > RAM AT > FLASH :data
   __data_load__ = LOADADDR(.data);
 
   .bss (NOLOAD) : ALIGN(8)
@@ -63,5 +74,5 @@ SECTIONS
     *(COMMON)
     . = ALIGN(8);
     __bss_end__ = .;
-  } > RAM
+  } > RAM AT > RAM :ram
 }
