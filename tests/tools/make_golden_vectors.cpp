@@ -182,7 +182,10 @@ int main(int argc, char** argv) {
     // - converging_cross_section_noisy: the slope sweep, seed 1, case 5 (camera 540 mm above the
     //   seabed, a 66 mm pipe resting on it). Its mirror reading (the lasers swapped) makes both
     //   pipes troughs: the pipes' cross-sections decide (Attribution::ResolvedByCrossSection).
-    for (const std::string name : {"converging_seabed_open_noisy", "converging_cross_section_noisy"}) {
+    // - converging_pipes_cross_noisy: the altitude sweep, seed 1, case 38 (camera 710 mm above the
+    //   seabed, behind the sheets' crossing, a 51 mm pipe resting on it whose top is in front of
+    //   it): the two pipe stripes run through each other (Attribution::PipesCross).
+    for (const std::string name : {"converging_seabed_open_noisy", "converging_cross_section_noisy", "converging_pipes_cross_noisy"}) {
         const fs::path source = golden.parent_path().parent_path() / "sdk" / "data" / "converging-calibration.json";
         const calibration::SensorCalibration converging = calibration::read_calibration(source);
         const auto setup = calibration::derive_extraction_setup(converging.geometry);

@@ -339,13 +339,30 @@ TEST_CASE("converging sheets: a round pipe's mirror reading is a trough, so the 
 
 namespace {
 
+// A pipe of radius `radius` mm with its top at `top` mm on a level seabed at `seabed` mm.
+slv::test::RoundPipeScene resting_pipe(std::int32_t seabed, std::int32_t top, std::int32_t radius) {
+    slv::test::RoundPipeScene scene;
+    scene.seabed_mm = seabed;
+    scene.top_mm = top;
+    scene.radius_mm = radius;
+    return scene;
+}
+
+// The frame read with its pipe stripes followed through each other, features found, every centre
+// its own laser's and at least 60 of each on the pipe.
+const FrameResult& expect_pipes_cross(StripeExtractor& extractor, const slv::test::FramePainter& f, const slv::test::RoundPipeScene& scene) {
+    const FrameResult& r = extract_round_pipe(extractor, f);
+    INFO(describe(r.attribution) << "; " << describe(r.refused_attribution) << ": " << describe(r.refusal));
+    REQUIRE(r.attribution == Attribution::PipesCross);
+    REQUIRE(r.status == FrameStatus::FeaturesFound);
+    check_own_sheet(r, scene, false, 60);
+    return r;
+}
+
 // Seabed at 665 mm, where the converging test sheets cross, sloping by `slope` mm over 1000
 // columns; a pipe of radius 50 mm with its top at 520 mm.
 slv::test::RoundPipeScene pipe_over_crossing_seabed(int slope) {
-    slv::test::RoundPipeScene scene;
-    scene.seabed_mm = 665;
-    scene.top_mm = 520;
-    scene.radius_mm = 50;
+    slv::test::RoundPipeScene scene = resting_pipe(665, 520, 50);
     scene.seabed_slope_mm_per_1000_columns = slope;
     return scene;
 }
@@ -390,10 +407,7 @@ TEST_CASE("converging sheets: a pipe just behind the sheets' crossing is not rea
     // Each pipe peak is also the other laser's at about 650 mm, in front of the crossing: that way
     // of sharing them out interleaves the lasers' rows (the stripes would cross), and it makes both
     // pipes troughs. The cross-sections decide; without them (no bulge is enough) it is ambiguous.
-    slv::test::RoundPipeScene scene;
-    scene.seabed_mm = 740;
-    scene.top_mm = 680;
-    scene.radius_mm = 40;
+    const slv::test::RoundPipeScene scene = resting_pipe(740, 680, 40);
     const slv::test::FramePainter f = slv::test::round_pipe_frame(scene);
     static StripeExtractor extractor;
     ExtractionSettings s = slv::test::converging_test_geometry().settings();
@@ -414,10 +428,7 @@ TEST_CASE("converging sheets: with the hint, a wide pipe whose flanks cross the 
     // runs from 448 down past the band edge at row 460 towards its widest point (row 505): bands
     // cannot hold it. The reading with the seabeds traded parts the rows: the pipe is read in it
     // with the seabeds open, as without the hint.
-    slv::test::RoundPipeScene scene;
-    scene.seabed_mm = 748;
-    scene.top_mm = 562;
-    scene.radius_mm = 93;
+    const slv::test::RoundPipeScene scene = resting_pipe(748, 562, 93);
     const slv::test::FramePainter f = slv::test::round_pipe_frame(scene);
     static StripeExtractor extractor;
     REQUIRE(extractor.configure(slv::test::converging_test_geometry().settings(), slv::test::converging_test_geometry().geometry()).ok);
@@ -428,4 +439,43 @@ TEST_CASE("converging sheets: with the hint, a wide pipe whose flanks cross the 
     REQUIRE(r.status == FrameStatus::FeaturesFound);
     check_own_sheet(r, scene, true, 300);
     extractor.set_seabed_hint(0);
+}
+
+TEST_CASE("converging sheets: a pipe whose surface passes the sheets' crossing has its two stripes followed through each other",
+          "[stripe][extractor]") {
+    // Seabed at 760 mm behind the crossing (laser 2 at row 468 above, laser 1 at 555 below), a pipe
+    // of radius 60 mm with its top at 640 mm in front of it (laser 1 at 498, laser 2 at 525): each
+    // stripe runs from its silhouette ends (700 mm, still behind the crossing) through the other
+    // where the surface passes 665 mm. Rows part the seabeds only; each pipe stripe is followed
+    // column by column, and only one way of parting them where they met makes both pipes on their
+    // own sheets. Every centre is its own laser's; the mixed columns have none.
+    const slv::test::RoundPipeScene scene = resting_pipe(760, 640, 60);
+    const slv::test::FramePainter f = slv::test::round_pipe_frame(scene);
+    static StripeExtractor extractor;
+    const FrameResult& r = expect_pipes_cross(extractor, f, scene);
+    // The boundary points at the silhouette's ends, within a column.
+    int first = 1280, last = -1;
+    for (int u = 0; u < 1280; ++u) {
+        if (slv::test::round_pipe_depth_q8(scene, u) < 0) continue;
+        first = u < first ? u : first;
+        last = u;
+    }
+    for (const StripeProfile& p : r.stripes) {
+        CHECK(std::abs(int{p.pipe.first_column} - first) <= 1);
+        CHECK(std::abs(int{p.pipe.last_column} - last) <= 1);
+    }
+    // Without the shape (no bulge is enough) the stripes cannot be told apart.
+    ExtractionSettings s = slv::test::converging_test_geometry().settings();
+    s.min_pipe_bulge_q8 = 256;
+    const FrameResult& blind = extract_round_pipe(extractor, f, s);
+    CHECK(blind.status == FrameStatus::StripesAmbiguous);
+    CHECK(blind.refusal == ReadingRefusal::CrossingNotFollowed);
+}
+
+TEST_CASE("converging sheets: a pipe whose top touches the sheets' crossing has its stripes parted as they met", "[stripe][extractor]") {
+    // Seabed at 760 mm, a pipe of radius 48 mm with its top at 664 mm, a millimetre in front of the
+    // crossing: the two stripes meet on the top and part again on the same sides.
+    const slv::test::RoundPipeScene scene = resting_pipe(760, 664, 48);
+    static StripeExtractor extractor;
+    expect_pipes_cross(extractor, slv::test::round_pipe_frame(scene), scene);
 }

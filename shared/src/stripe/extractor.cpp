@@ -197,10 +197,17 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
     std::uint32_t columns_behind = 0;
     bool trough = false;
     const bool seabed_ambiguous = attribution.status == Attribution::SeabedAmbiguous;
+    // The pipe stripes run through each other: followed column by column, each laser's replaces
+    // the centres of its region in those columns.
+    const bool pipes_cross = attribution.status == Attribution::PipesCross;
+    std::uint8_t track_of_laser[2] = {0, 1};
+    const bool crossing_followed = pipes_cross && follow_crossing(frame, attribution.crossing, track_of_laser);
     RowRange behind[2] = {{1, 0}, {1, 0}};  // rows of the pieces behind each laser's seabed line; empty: none
     for (std::uint8_t laser = 0; laser < 2; ++laser) {
         StripeProfile& profile = result_.stripes[laser];
-        extract_stripe(frame, attribution.regions[laser], *geometry_.lasers[laser], profile, seabed_ambiguous);
+        if (pipes_cross && !crossing_followed) break;
+        extract_stripe(frame, attribution.regions[laser], *geometry_.lasers[laser], profile, seabed_ambiguous,
+                       crossing_followed ? &crossing_.tracks[track_of_laser[laser]] : nullptr);
         columns_behind += pipe_search_.columns_behind_first_line;
         if (seabed_ambiguous) behind[laser] = rows_behind_seabed(pipe_search_, centres_, profile);
         trough = trough || (profile.pipe_segment_known() && segment_nearest_at_ends(pipe_search_, profile.column_class, settings_.min_pipe_height_mm));
@@ -241,10 +248,11 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
     const bool choice_refuted = chosen_between &&
                               (result_.stripes[0].status == StripeStatus::PipeBeyondRegion ||
                                result_.stripes[1].status == StripeStatus::PipeBeyondRegion);
-    if ((chosen_between || result_.attribution == Attribution::Unique || seabed_ambiguous) &&
-        (behind_refutes || trough || !bands_hold || !pipes_clear || choice_refuted)) {
+    if ((chosen_between || result_.attribution == Attribution::Unique || seabed_ambiguous || pipes_cross) &&
+        (behind_refutes || trough || !bands_hold || !pipes_clear || choice_refuted || (pipes_cross && !crossing_followed))) {
         result_.refused_attribution = result_.attribution;
-        result_.refusal = behind_refutes ? ReadingRefusal::StripeBehindSeabed
+        result_.refusal = pipes_cross && !crossing_followed ? ReadingRefusal::CrossingNotFollowed
+                          : behind_refutes ? ReadingRefusal::StripeBehindSeabed
                           : trough       ? ReadingRefusal::TroughPipe
                           : !bands_hold  ? ReadingRefusal::BandsCrossed
                           : !pipes_clear ? ReadingRefusal::PipeInSeabedRows
@@ -260,7 +268,7 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
     if (have_previous_ && frames_since_attributed_ < 0xFFFFFFFFu) {
         ++frames_since_attributed_;
     }
-    if (result_.attribution == Attribution::Unique || chosen_between) {
+    if (result_.attribution == Attribution::Unique || chosen_between || result_.attribution == Attribution::PipesCross) {
         for (int laser = 0; laser < 2; ++laser) {
             previous_seabed_mm_[laser] = attribution.regions[static_cast<std::size_t>(laser)].seabed_depth_mm;
         }
@@ -271,8 +279,54 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
     return result_;
 }
 
+bool StripeExtractor::follow_crossing(const image::ImageView& frame, const CrossingReading& reading, std::uint8_t track_of_laser[2]) {
+    CrossingSettings cs;
+    cs.band = reading.band;
+    cs.first_column = reading.first_column;
+    cs.last_column = reading.last_column;
+    cs.min_excess = static_cast<std::uint8_t>(settings_.min_contrast / 2 > 4 ? settings_.min_contrast / 2 : 4);
+    if (!follow_crossing_stripes(frame, cs, crossing_)) return false;
+    // Of the ways to part the two tracks where they met (crossed over or not, at each merge) and to
+    // give them to the lasers, exactly one must make each a pipe seen across on its laser's sheet
+    // (where the other way round does not): else the shape cannot tell which stripe is whose.
+    constexpr std::int32_t kToleranceMm = 3;  // depth a pipe's stripe may fall back towards its top (speckle)
+    const auto pipe_on = [&](int track, int laser) {
+        return track_is_pipe(crossing_.tracks[static_cast<std::size_t>(track)], *geometry_.lasers[laser], settings_.min_pipe_bulge_q8,
+                             kToleranceMm);
+    };
+    int found = -1;
+    int laser_of_track0 = 0;
+    const unsigned ways = 1U << crossing_.merges;  // <= 2^kMaxMerges
+    for (unsigned mask = 0; mask < ways; ++mask) {
+        flip_after_merges(crossing_, mask);
+        const bool as_is = pipe_on(0, 0) && pipe_on(1, 1);
+        const bool swapped = pipe_on(0, 1) && pipe_on(1, 0);
+        flip_after_merges(crossing_, mask);
+        if (as_is && swapped) return false;  // both pipes on both sheets: the shape cannot tell
+        if (!as_is && !swapped) continue;
+        if (found >= 0) return false;    // two ways fit: the shape cannot tell
+        found = static_cast<int>(mask);
+        laser_of_track0 = as_is ? 0 : 1;
+    }
+    if (found < 0) return false;
+    flip_after_merges(crossing_, static_cast<unsigned>(found));
+    track_of_laser[laser_of_track0] = 0;
+    track_of_laser[1 - laser_of_track0] = 1;
+    // The columns either was followed in, and a few beyond (a flank's faint last columns that the
+    // following did not take are still the other laser's light).
+    constexpr int kBeyond = 4;
+    const CrossingTrack& t0 = crossing_.tracks[0];
+    const CrossingTrack& t1 = crossing_.tracks[1];
+    const int first = (t0.first < t1.first ? t0.first : t1.first) - kBeyond;
+    const int last = (t0.last > t1.last ? t0.last : t1.last) + kBeyond;
+    crossing_first_ = static_cast<std::uint16_t>(first < 0 ? 0 : first);
+    crossing_last_ = static_cast<std::uint16_t>(last >= frame.width ? frame.width - 1 : last);
+    return true;
+}
+
 void StripeExtractor::extract_stripe(const image::ImageView& frame, const StripeRegion& region,
-                                     const triangulation::CompactSheetTable& sheet, StripeProfile& profile, bool seabed_laser_open) {
+                                     const triangulation::CompactSheetTable& sheet, StripeProfile& profile, bool seabed_laser_open,
+                                     const CrossingTrack* track) {
     profile.status = StripeStatus::NotFound;
     // The pipe search is shared by both lasers: a stripe that stops before it must not report the
     // other laser's columns behind the seabed.
@@ -318,6 +372,16 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
         profile.blobs_removed = static_cast<std::uint16_t>(profile.blobs_removed + components_.components() -
                                                            components_.components_kept());
         column_centres(frame, region.bands[b], components_, centre_settings, scratch_, centres_, b > 0);
+    }
+    if (track != nullptr) {
+        // Where either pipe stripe was followed, only this laser's followed centres (the region
+        // there holds both stripes).
+        for (std::uint32_t u = crossing_first_; u <= crossing_last_; ++u) {
+            const bool own = track->found && u >= track->first && u <= track->last && track->peak[u] > 0;
+            centres_.state[u] = own ? ColumnState::Valid : ColumnState::Empty;
+            centres_.v_q8[u] = own ? track->v_q8[u] : 0;
+            centres_.peak[u] = own ? track->peak[u] : 0;
+        }
     }
 
     PieceSettings piece_settings{settings_.piece_jump,       settings_.max_column_gap,

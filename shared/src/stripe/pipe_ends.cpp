@@ -1,38 +1,14 @@
 #include "slv/stripe/pipe_ends.hpp"
 
+#include "slv/stripe/stripe_course.hpp"
+
 namespace slv::stripe {
 namespace {
 
 std::int32_t abs32(std::int32_t a) { return a < 0 ? -a : a; }
 
-// The last centres of the walk, the newest last: the row of the next column is extrapolated along
-// the line through the oldest and the newest (a baseline of several columns, so one centre moved
-// by speckle does not turn the curve).
-constexpr int kHistory = 5;
-struct History {
-    std::int32_t u[kHistory] = {};
-    std::int32_t v_q8[kHistory] = {};
-    int count = 0;
-    void push(std::int32_t column, std::int32_t v) {
-        if (count == kHistory) {
-            for (int i = 1; i < kHistory; ++i) {
-                u[i - 1] = u[i];
-                v_q8[i - 1] = v_q8[i];
-            }
-            --count;
-        }
-        u[count] = column;
-        v_q8[count] = v;
-        ++count;
-    }
-    // |dv| < 2^18 (rows < 1024), times the distance to `column` (<= 8 + gap) stays below 2^22; the
-    // centres lie at most 12 columns apart, so du != 0 unless there is one centre (then: level).
-    [[nodiscard]] std::int32_t predict(std::int32_t column) const {
-        const std::int32_t du = u[count - 1] - u[0];
-        if (du == 0) return v_q8[count - 1];
-        return v_q8[count - 1] + ((v_q8[count - 1] - v_q8[0]) * (column - u[count - 1])) / du;
-    }
-};
+// The walk's course: its last 5 centres (the newest within 8 + gap columns of the next one).
+using History = StripeCourse<5>;
 
 struct Candidate {
     std::int32_t v_q8 = 0;

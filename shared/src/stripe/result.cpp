@@ -10,6 +10,8 @@ const char* describe(ReadingRefusal refusal) {
         case ReadingRefusal::BandsCrossed: return "the stripes cross in the image and a pipe is not seen whole in its band";
         case ReadingRefusal::PipeInSeabedRows: return "the seabeds' lasers are open and a pipe is not seen whole clear of their rows";
         case ReadingRefusal::ChosenPipeOutside: return "the reading the hint or cross-section chose puts a pipe outside its region";
+        case ReadingRefusal::CrossingNotFollowed:
+            return "the pipe stripes that cross in the image could not be followed through each other, each a pipe on its own sheet";
     }
     return "unknown refusal";
 }

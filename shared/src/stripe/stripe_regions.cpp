@@ -575,6 +575,69 @@ bool pipe_leaves_band(const Hypothesis& h, const RowPeak* peaks, std::uint8_t co
     return false;
 }
 
+// Rows either side of a seabed peak's row that its stripe may take (its thickness, a little tilt):
+// the band of the crossing pipe stripes starts beyond them.
+constexpr int kCrossingSeabedRows = 8;
+
+// Attribution::PipesCross: h's two seabed peaks lie at one depth, and every other peak lies between
+// their rows and in front of both seabeds on both sheets (at most two: the pipe's two stripes,
+// apart or as one peak). Fills the band between the seabed stripes and the peaks' columns.
+bool crossing_pipe_reading(const Hypothesis& h, const RowPeak* peaks, std::uint8_t count, const PeakDepths& d,
+                           const PeakFootprints& footprints, const ExtractionSettings& s, CrossingReading& out) {
+    const std::int8_t a = h.seabed[0], b = h.seabed[1];
+    if (a == kNone || b == kNone || a == b || !footprints.valid) return false;
+    const int upper = peaks[a].row < peaks[b].row ? 0 : 1;
+    const int top = peaks[h.seabed[upper]].row, bottom = peaks[h.seabed[1 - upper]].row;
+    int middle = 0, first = 0x7FFF, last = -1;
+    for (std::uint8_t p = 0; p < count; ++p) {
+        if (p == a || p == b) continue;
+        const bool between = peaks[p].row > top + kCrossingSeabedRows && peaks[p].row + kCrossingSeabedRows < bottom;
+        const bool in_front = d.mm[0][p] >= 0 && d.mm[1][p] >= 0 &&
+                              d.mm[0][a] - d.mm[0][p] >= std::int32_t{s.min_pipe_height_mm} &&
+                              d.mm[1][b] - d.mm[1][p] >= std::int32_t{s.min_pipe_height_mm};
+        int f = 0, l = 0;
+        if (!between || !in_front || !footprint_span(footprints, p, f, l)) return false;
+        first = f < first ? f : first;
+        last = l > last ? l : last;
+        ++middle;
+    }
+    if (middle == 0 || middle > 2) return false;
+    out.band = RowRange{static_cast<std::uint16_t>(top + kCrossingSeabedRows), static_cast<std::uint16_t>(bottom - kCrossingSeabedRows)};
+    out.first_column = static_cast<std::uint16_t>(first * kFootprintStep);
+    const int last_column = last * kFootprintStep + kFootprintStep - 1;
+    out.last_column = static_cast<std::uint16_t>(last_column >= s.image_width ? s.image_width - 1 : last_column);
+    out.upper_laser = static_cast<std::uint8_t>(upper);
+    return true;
+}
+
+// True if the reading leaves some peak to no laser (every peak a crossing reading explains: its
+// lasers' seabeds, and between them the pipe's two stripes).
+bool explains_fewer(const Hypothesis& rival, std::uint8_t count) {
+    for (std::uint8_t p = 0; p < count; ++p) {
+        if (rival.laser_of_peak[p] == kNone) return true;
+    }
+    return false;
+}
+
+// Each laser's region in a crossing reading: from beyond its own seabed stripe across the band to
+// the other seabed stripe's edge, so that the walk finds its seabed line and follows its flank;
+// the other laser's seabed stripe stays outside.
+void build_crossing_regions(const Hypothesis& h, const RowPeak* peaks, std::uint8_t count, const PeakDepths& d,
+                            const ExtractionSettings& s, const CrossingReading& crossing, PeakAttribution& out) {
+    build_regions(h, peaks, count, d, s, out);
+    out.contested_peaks = 0;
+    out.unattributed_peaks = 0;
+    for (int laser = 0; laser < 2; ++laser) {
+        StripeRegion& r = out.regions[static_cast<std::size_t>(laser)];
+        const bool upper = laser == crossing.upper_laser;
+        const RowRange own = rows_around(r.seabed_peak_row, s.region_half_width, s.image_height);
+        r.band_count = 1;
+        r.bands[0] = upper ? RowRange{own.top, crossing.band.bottom} : RowRange{crossing.band.top, own.bottom};
+        r.rows = r.bands[0];
+        r.other_seabed_depth_mm = -1;
+    }
+}
+
 }  // namespace
 
 const char* describe(Attribution attribution) {
@@ -585,6 +648,7 @@ const char* describe(Attribution attribution) {
         case Attribution::Ambiguous: return "the peaks fit either laser: not attributed";
         case Attribution::SeabedAmbiguous: return "raised peaks attributed, the seabed peaks fit either laser: no seabed emitted";
         case Attribution::ResolvedByCrossSection: return "peaks attributed by the pipes' cross-sections (no other reading's pipes both bulge towards the camera)";
+        case Attribution::PipesCross: return "seabeds attributed by rows, the two pipe stripes followed through each other";
     }
     return "unknown attribution";
 }
@@ -717,6 +781,28 @@ PeakAttribution attribute_peaks(const RowPeak* peaks, std::uint8_t count, const 
                 out.status = seabeds_open ? Attribution::SeabedAmbiguous : Attribution::ResolvedByCrossSection;
                 build_regions(hypotheses[round], peaks, count, d, settings, out);
                 return out;
+            }
+            // The pipe's two stripes may run through each other between seabeds the rows part:
+            // the reading that explains every peak so, where every conflicting one leaves a peak
+            // unexplained (the extractor follows the stripes and checks their shape).
+            if (image != nullptr) {
+                for (int i = 0; i < n; ++i) {
+                    CrossingReading crossing;
+                    if (!contender(i) || !crossing_pipe_reading(hypotheses[i], peaks, count, d, footprints, settings, crossing)) {
+                        continue;
+                    }
+                    bool rivals_explain_less = true;
+                    for (int j = 0; j < n && rivals_explain_less; ++j) {
+                        if (j == i || !contender(j) || !conflict(hypotheses[j], hypotheses[i], count)) continue;
+                        rivals_explain_less = explains_fewer(hypotheses[j], count);
+                    }
+                    if (!rivals_explain_less) continue;
+                    out.other_readings = count_others(i);
+                    out.status = Attribution::PipesCross;
+                    out.crossing = crossing;
+                    build_crossing_regions(hypotheses[i], peaks, count, d, settings, crossing, out);
+                    return out;
+                }
             }
             out.status = Attribution::Ambiguous;
             out.unattributed_peaks = count;

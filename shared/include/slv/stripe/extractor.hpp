@@ -9,6 +9,7 @@
 
 #include "slv/image/image_view.hpp"
 #include "slv/stripe/column_centres.hpp"
+#include "slv/stripe/crossing_stripes.hpp"
 #include "slv/stripe/otsu.hpp"
 #include "slv/stripe/pipe_segment.hpp"
 #include "slv/stripe/result.hpp"
@@ -41,8 +42,14 @@ public:
     [[nodiscard]] const std::int32_t* second_difference() const { return second_difference_.data(); }
 
 private:
+    // track: Attribution::PipesCross, this laser's followed pipe stripe, whose centres replace the
+    // region's in the columns either stripe was followed (crossing_first_..crossing_last_).
     void extract_stripe(const image::ImageView& frame, const StripeRegion& region,
-                        const triangulation::CompactSheetTable& sheet, StripeProfile& profile, bool seabed_laser_open);
+                        const triangulation::CompactSheetTable& sheet, StripeProfile& profile, bool seabed_laser_open,
+                        const CrossingTrack* track = nullptr);
+    // Attribution::PipesCross: follows the two pipe stripes and tells which is which laser's
+    // (track_of_laser); false if they cannot be followed or told apart.
+    bool follow_crossing(const image::ImageView& frame, const CrossingReading& reading, std::uint8_t track_of_laser[2]);
     // After find_pipe_segment: the walk to the pipe's silhouette ends (pipe_ends.hpp) and the status
     // that follows from where it stopped.
     void find_pipe_ends(const image::ImageView& frame, const StripeRegion& region, const triangulation::CompactSheetTable& sheet,
@@ -69,6 +76,9 @@ private:
     ColumnScratch scratch_{};
     ColumnCentres centres_{};
     PipeSearch pipe_search_{};
+    CrossingStripes crossing_{};
+    std::uint16_t crossing_first_ = 0;  // columns either crossing stripe was followed in and 4 beyond, inclusive
+    std::uint16_t crossing_last_ = 0;
     FrameResult result_{};
 };
 

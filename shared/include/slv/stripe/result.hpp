@@ -63,6 +63,9 @@ enum class ReadingRefusal : std::uint8_t {
     BandsCrossed,        // stripes crossing in the image, and a pipe not seen whole in its band
     PipeInSeabedRows,    // seabeds left open, and a pipe not seen whole or reaching the seabeds' rows
     ChosenPipeOutside,   // the hint or the cross-section chose the reading, and its pipe leaves its region
+    // Attribution::PipesCross: the two pipe stripes could not be followed through each other, or
+    // followed, they are not each a pipe on its own laser's sheet and a trough on the other's.
+    CrossingNotFollowed,
 };
 
 [[nodiscard]] const char* describe(ReadingRefusal refusal);

@@ -50,6 +50,12 @@ enum class Attribution : std::uint8_t {
     // camera: a trough (a converging sensor's mirror reading) or a flat seabed piece
     // (pipe_cross_section.hpp).
     ResolvedByCrossSection,
+    // No reading's rows part the pipes, but one reading's seabeds do: the two seabed stripes lie at
+    // one depth, every other peak between their rows and in front of both (a converging sensor's
+    // pipe whose surface passes the sheets' crossing: its two stripes run through each other). The
+    // extractor follows the two pipe stripes column by column (crossing_stripes.hpp) and keeps the
+    // frame only if each, on its laser's sheet, is a pipe seen across and, on the other's, is not.
+    PipesCross,
 };
 [[nodiscard]] const char* describe(Attribution attribution);
 
@@ -58,8 +64,18 @@ struct DepthHint {
     std::int32_t seabed_depth_mm[2] = {-1, -1};
 };
 
+// Attribution::PipesCross: the rows between the two seabed stripes, where both pipe stripes lie,
+// and the columns of the pipe peaks' footprints.
+struct CrossingReading {
+    RowRange band{1, 0};
+    std::uint16_t first_column = 0;
+    std::uint16_t last_column = 0;
+    std::uint8_t upper_laser = 0;  // the laser whose seabed stripe lies above the band
+};
+
 struct PeakAttribution {
     Attribution status = Attribution::NoPeaks;
+    CrossingReading crossing{};  // Attribution::PipesCross only
     std::array<StripeRegion, 2> regions{};      // [0] laser 1, [1] laser 2
     std::array<std::int8_t, kMaxRowPeaks> laser_of_peak{};  // 0, 1, or -1 (not attributed)
     std::uint8_t unattributed_peaks = 0;  // peaks no laser explains (clutter, a surface beyond the range)
