@@ -62,9 +62,11 @@ struct CrossingSettings {
     std::uint8_t start_search = 64;  // columns beside the footprints searched for the two apart
 };
 
-// Follows both stripes; false if no column beside the footprints shows them apart, or they stay
-// merged for more than max_merged columns. Reads at most 2 x (search_rows + merge_rows) + 3 rows
-// a column, plus the band once for each start column tried.
+// Follows both stripes; false if no column beside the footprints shows them apart, they stay
+// merged for more than max_merged columns, or they merge more than kMaxMerges times. A column's
+// search spans the two extrapolated rows, each widened by search_rows and up to 8 rows more (a
+// row per 3 columns unseen), and while merged by search_rows + merge_rows + 2 more: at most the
+// band's rows (256 at most). Each start column tried reads the whole band (2 x start_search at most).
 [[nodiscard]] bool follow_crossing_stripes(const image::ImageView& image, const CrossingSettings& settings, CrossingStripes& out);
 
 // Swaps the two tracks' columns beyond every merge whose bit is set in `mask` (bit m: merge m), and
