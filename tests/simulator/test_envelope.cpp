@@ -493,15 +493,14 @@ TEST_CASE("envelope: a crossing-ways reading that ties with a flat rival is deci
 
 // Pipes whose surface passes the sheets' crossing, on seabeds behind it: the two pipe stripes run
 // through each other (altitude #38, #39: crossing twice; #41, #42: touching on the top) and are
-// followed column by column (Attribution::PipesCross). Each was refused at 580ecbf; noisy, #39
-// still is.
+// followed column by column (Attribution::PipesCross). Each was refused at 580ecbf.
 TEST_CASE("envelope: pipe stripes that run through each other are followed and put no centre on the wrong sheet",
           "[sim][envelope-safety]") {
     const SweepSummary all = converging_run(converging_frames({{"altitude", {38, 39, 41, 42}}}), false, 4);
     CHECK(all.clean.wrong_sheet == 0);
     CHECK(all.noisy.wrong_sheet == 0);
     CHECK(all.clean.expected_found == 4);
-    CHECK(all.noisy.expected_found >= 3);
+    CHECK(all.noisy.expected_found == 4);
     CHECK(all.clean.boundary_within_1_fraction() >= 0.95);
     CHECK(all.noisy.boundary_within_1_fraction() >= 0.9);
 }

@@ -91,8 +91,10 @@ struct Follow {
     int apart_run = 0;    // while merged: consecutive columns with two cross-sections apart
 };
 
-// Columns two cross-sections must lie apart in before a merge ends (speckle splits one for a column).
-constexpr int kPartedColumns = 3;
+// Columns two cross-sections must lie apart in before a merge ends: speckle splits the one
+// cross-section for a few columns, and each false parting would be one more merge to decide (at 3
+// the noisy envelope frame altitude #39 had three, two ways of parting them fitting).
+constexpr int kPartedColumns = 6;
 
 // Rows a stripe may lie off its extrapolated row: search_rows, and a row more for every third
 // column it was not seen (a flank's curve bends away from the straight line over a merge).
