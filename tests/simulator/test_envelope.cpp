@@ -504,3 +504,30 @@ TEST_CASE("envelope: pipe stripes that run through each other are followed and p
     CHECK(all.clean.boundary_within_1_fraction() >= 0.95);
     CHECK(all.noisy.boundary_within_1_fraction() >= 0.9);
 }
+
+// Seabeds at the crossing, their lasers open, whose pipes come close to the seabed stripes
+// (refused at 6edcafe, "pipe not seen whole clear of the seabeds"): seed 1's altitude #37, where
+// each arc runs on into a seabed stripe's rows without a jump and ends between the two seabed
+// rows (the arc's piece is split off where it leaves those rows, and the walk to its ends may
+// reach past the region's midline), and diameter #57, whose flank ends beside where the other
+// laser's seabed stripe ends, two columns on (only a seabed centre within a column of a pipe
+// centre counts as near it); seed 2's altitude #34, where one laser's arc ends inside the other's
+// region, behind that laser's seabed line (a piece there that the other laser's pipe explains
+// refutes nothing), and diameter #57.
+TEST_CASE("envelope: pipes whose ends come close to the open seabeds' stripes are found", "[sim][envelope-safety]") {
+    std::vector<Sweep> sweeps = converging_frames({{"altitude", {37}}, {"diameter", {57}}});
+    SweepOptions seed2;
+    seed2.seed = 2;
+    for (const auto& [name, index] : {std::pair{"altitude", 34}, std::pair{"diameter", 57}}) {
+        Sweep s = build_sweep(*find_sweep(name), Mounting::Converging, seed2);
+        REQUIRE(static_cast<int>(s.cases.size()) > index);
+        s.cases = {s.cases[static_cast<std::size_t>(index)]};
+        sweeps.push_back(std::move(s));
+    }
+    const SweepSummary all = converging_run(sweeps, false, 4);
+    CHECK(all.clean.wrong_sheet == 0);
+    CHECK(all.noisy.wrong_sheet == 0);
+    CHECK(all.clean.expected_found == 4);
+    CHECK(all.noisy.expected_found >= 3);
+    CHECK(all.clean.boundary_within_1_fraction() >= 0.95);
+}

@@ -437,3 +437,41 @@ TEST_CASE("where the seabed's laser is open, a raised piece in the seabed peak's
     CHECK(c->classes[390] == ColumnClass::Seabed);
     CHECK(c->classes[410] == ColumnClass::Pipe);
 }
+
+TEST_CASE("where the seabed's laser is open, a pipe's arc that runs into a seabed stripe without a jump is a piece of its own",
+          "[stripe][pipe]") {
+    // Near the sheets' crossing a resting pipe's silhouette end, at its mid-height, can land on the
+    // other laser's seabed row: the stripe then runs from that seabed stripe into the pipe's arc
+    // with no jump, one piece across the image. The seabed stripe (the other laser's, read on this
+    // sheet) slopes towards the pipe on both sides and fits no line. The arc: row 660 at columns
+    // 400 and 710, its top at row 600.
+    auto c = std::make_unique<Case>();
+    for (std::uint16_t u = 0; u <= 399; ++u) c->line(u, u, (675 * 256) - (15 * 256 * u) / 399);
+    for (std::uint16_t u = 400; u <= 710; ++u) {
+        const std::int32_t x = u - 555;  // -155..155
+        c->line(u, u, 600 * 256 + (60 * 256 * x * x) / (155 * 155));
+    }
+    for (std::uint16_t u = 711; u <= 1279; ++u) c->line(u, u, (660 * 256) + (15 * 256 * (u - 711)) / 568);
+    PieceSettings s = settings_for(670);
+    s.seabed_laser_open = true;
+    // Without the seabed peak's rows the stripe is one piece, and the pipe is not told from the
+    // seabed stripe: read as a buried pipe, its segment runs far out onto it.
+    auto whole = std::make_unique<Case>(*c);
+    find_pipe_segment(whole->centres, 1280, sheet(), s, whole->search, whole->classes);
+    CHECK(whole->search.piece_count == 1);
+    CHECK(whole->search.segment.first_column < 300);
+    CHECK(whole->search.segment.last_column > 1000);
+    // With them, the piece ends where the arc leaves the rows (row 652: 8 rows up the arc).
+    s.seabed_peak_rows = RowRange{652, 684};
+    find_pipe_segment(c->centres, 1280, sheet(), s, c->search, c->classes);
+    REQUIRE(c->search.status == StripeStatus::PipeFound);
+    CHECK(c->search.piece_count == 3);
+    // Row 652 on the arc: x^2 = (652 - 600) / 60 * 155^2, |x| = 144.3 columns from 555.
+    CHECK(c->search.segment.first_column >= 410);
+    CHECK(c->search.segment.first_column <= 412);
+    CHECK(c->search.segment.last_column >= 698);
+    CHECK(c->search.segment.last_column <= 700);
+    CHECK(c->classes[405] == ColumnClass::Seabed);
+    CHECK(c->classes[555] == ColumnClass::Pipe);
+    CHECK(c->classes[705] == ColumnClass::Seabed);
+}

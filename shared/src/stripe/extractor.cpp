@@ -38,9 +38,12 @@ RowRange seabed_rows(const std::array<StripeProfile, 2>& stripes, std::int32_t m
     return span.range(margin);
 }
 
-// Columns either side of a pipe centre searched for a seabed centre near its row: the seabed
-// stripe ends at the pipe's silhouette (or its shadow), a few columns from the flank's end.
-constexpr std::int32_t kSeabedNeighbourColumns = 4;
+// Columns either side of a pipe centre searched for a seabed centre near its row. A centre is
+// the gray-gravity centre of its own column's cross-section, so only a seabed stripe in that
+// column, or blurred into it from the next, can pull it. (With 4 columns, a flank whose end lies
+// two columns from where the other laser's seabed stripe ends, both stripes plainly apart, was
+// refused: converging diameter #57 of both seeds.)
+constexpr std::int32_t kSeabedNeighbourColumns = 1;
 
 // True if a seabed centre of either stripe lies within `margin` rows of row v in the columns
 // around u (a pipe centre there could be that seabed stripe's light). A raised centre off a
@@ -103,20 +106,76 @@ void drop_raised_in_seabed_rows(StripeProfile& profile, RowRange seabeds) {
     }
 }
 
-// Rows of the centres of the pieces behind the seabed line; empty (top > bottom) if there are none.
-// The walk to the pipe's ends may have written its centres into a piece's columns: those are the
-// pipe's (the segment's columns are skipped).
-RowRange rows_behind_seabed(const PipeSearch& search, const ColumnCentres& centres, const StripeProfile& profile) {
-    RowSpan span;
+// The pieces behind one laser's seabed line (Attribution::SeabedAmbiguous): each one's columns and
+// the rows of its centres. The walk to the pipe's ends may have written its centres into a
+// piece's columns: those are the pipe's (the segment's columns are skipped). Pieces beyond
+// kMaxBehindPieces only add their rows to `rest`.
+struct BehindPieces {
+    static constexpr std::uint8_t kMaxBehindPieces = 8;
+    struct Span {
+        std::uint16_t first = 0, last = 0;
+        RowRange rows{1, 0};
+    };
+    std::uint8_t count = 0;
+    std::array<Span, kMaxBehindPieces> spans{};
+    RowSpan rest;
+};
+
+BehindPieces pieces_behind_seabed(const PipeSearch& search, const ColumnCentres& centres, const StripeProfile& profile) {
+    BehindPieces behind;
     for (std::uint8_t i = 0; i < search.piece_count; ++i) {
         const StripePiece& piece = search.pieces[i];
         if (piece.piece_class != PieceClass::BehindSeabed) continue;
+        RowSpan span;
+        std::int32_t first = -1, last = -1;
         for (std::uint32_t u = piece.first; u <= piece.last; ++u) {
             const bool on_pipe = profile.pipe_segment_known() && u >= profile.pipe.first_column && u <= profile.pipe.last_column;
-            if (search.on_sheet[u] && !on_pipe) span.add(centres.v_q8[u] >> 8);
+            if (!search.on_sheet[u] || on_pipe) continue;
+            span.add(centres.v_q8[u] >> 8);
+            first = first < 0 ? static_cast<std::int32_t>(u) : first;
+            last = static_cast<std::int32_t>(u);
         }
+        if (first < 0) continue;
+        if (behind.count == BehindPieces::kMaxBehindPieces) {
+            behind.rest.add(span.top);
+            behind.rest.add(span.bottom);
+            continue;
+        }
+        behind.spans[behind.count++] =
+            BehindPieces::Span{static_cast<std::uint16_t>(first), static_cast<std::uint16_t>(last), span.range()};
     }
-    return span.range();
+    return behind;
+}
+
+// True if the other laser's pipe explains a piece behind this laser's seabed line: the other's
+// pipe centres fill most of the piece's columns and the piece's rows lie within 3 rows of theirs
+// (where both lasers' regions share rows, the other's arc is light in this one's region, and
+// behind this laser's seabed on its sheet).
+bool other_pipe_explains(const BehindPieces::Span& span, const StripeProfile& other) {
+    if (!other.pipe_segment_known() || span.first < other.pipe.first_column || span.last > other.pipe.last_column) return false;
+    RowSpan rows;
+    std::int32_t pipe_columns = 0;  // <= 1280
+    for (std::uint32_t u = span.first; u <= span.last; ++u) {
+        if (other.column_class[u] != ColumnClass::Pipe) continue;
+        rows.add(other.centre_v_q8[u] >> 8);
+        ++pipe_columns;
+    }
+    const RowRange near = rows.range(3);
+    return 2 * pipe_columns >= span.last - span.first + 1 && near.top <= near.bottom && span.rows.top >= near.top &&
+           span.rows.bottom <= near.bottom;
+}
+
+// Rows of the pieces behind a laser's seabed line that the other laser's pipe does not explain;
+// empty (top > bottom) if there are none.
+RowRange rows_behind_seabed(const BehindPieces& behind, const StripeProfile& other) {
+    RowSpan rows = behind.rest;
+    for (std::uint8_t i = 0; i < behind.count; ++i) {
+        const BehindPieces::Span& span = behind.spans[i];
+        if (other_pipe_explains(span, other)) continue;
+        rows.add(span.rows.top);
+        rows.add(span.rows.bottom);
+    }
+    return rows.range();
 }
 
 // The seabed's laser is not known: its centres are not emitted (the pipe's are).
@@ -202,14 +261,14 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
     const bool pipes_cross = attribution.status == Attribution::PipesCross;
     std::uint8_t track_of_laser[2] = {0, 1};
     const bool crossing_followed = pipes_cross && follow_crossing(frame, attribution.crossing, track_of_laser);
-    RowRange behind[2] = {{1, 0}, {1, 0}};  // rows of the pieces behind each laser's seabed line; empty: none
+    BehindPieces behind_pieces[2];  // the pieces behind each laser's seabed line
     for (std::uint8_t laser = 0; laser < 2; ++laser) {
         StripeProfile& profile = result_.stripes[laser];
         if (pipes_cross && !crossing_followed) break;
         extract_stripe(frame, attribution.regions[laser], *geometry_.lasers[laser], profile, seabed_ambiguous,
                        crossing_followed ? &crossing_.tracks[track_of_laser[laser]] : nullptr);
         columns_behind += pipe_search_.columns_behind_first_line;
-        if (seabed_ambiguous) behind[laser] = rows_behind_seabed(pipe_search_, centres_, profile);
+        if (seabed_ambiguous) behind_pieces[laser] = pieces_behind_seabed(pipe_search_, centres_, profile);
         trough = trough || (profile.pipe_segment_known() && segment_nearest_at_ends(pipe_search_, profile.column_class, settings_.min_pipe_height_mm));
     }
     // A stripe behind its seabed says the seabed was not what the attribution took it for: a wide
@@ -238,7 +297,8 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
         drop_raised_in_seabed_rows(result_.stripes[0], seabeds);
         drop_raised_in_seabed_rows(result_.stripes[1], seabeds);
         const auto inside = [&](RowRange r) { return r.top > r.bottom || (r.top >= seabeds.top && r.bottom <= seabeds.bottom); };
-        behind_refutes = !inside(behind[0]) || !inside(behind[1]);
+        behind_refutes = !inside(rows_behind_seabed(behind_pieces[0], result_.stripes[1])) ||
+                         !inside(rows_behind_seabed(behind_pieces[1], result_.stripes[0]));
     }
     // The hint or the pipe's cross-section chose between readings: a pipe that runs out of the
     // chosen reading's region (the other laser's pipe taken for this laser's seabed) says the frame
@@ -451,6 +511,18 @@ void StripeExtractor::find_pipe_ends(const image::ImageView& frame, const Stripe
         RowRange walk_rows = region.bands[0];
         const std::int32_t segment_row = centres_.v_q8[pipe_search_.segment.first_column] >> 8;
         if (region.band_count == 2 && segment_row >= region.bands[1].top) walk_rows = region.bands[1];
+        // Seabeds open: the regions part the lasers' rows half-way between the two seabed peaks,
+        // but near the sheets' crossing a flank's end can lie past that midline, a few rows
+        // short of the other laser's seabed stripe (its silhouette at the pipe's mid-height). The
+        // walk may go 8 rows beyond the region; its curve, the sheet's depth range and the
+        // seabeds' rows (pipe_clear_of_seabeds) still keep it off the other laser's stripes.
+        if (seabed_laser_open) {
+            constexpr std::int32_t kOpenWalkRows = 8;
+            const std::int32_t top = std::int32_t{walk_rows.top} - kOpenWalkRows;
+            const std::int32_t bottom = std::int32_t{walk_rows.bottom} + kOpenWalkRows;
+            walk_rows.top = static_cast<std::uint16_t>(top < 0 ? 0 : top);
+            walk_rows.bottom = static_cast<std::uint16_t>(bottom >= frame.height ? frame.height - 1 : bottom);
+        }
         extend_pipe_ends(frame, walk_rows, sheet, end_settings, pipe_search_, centres_, profile.column_class, ends);
         profile.pipe_end_added = ends.added;
         profile.pipe_end_stop = ends.stop;

@@ -125,6 +125,69 @@ bool split_into_pieces(const ColumnCentres& centres, std::uint16_t width, const 
     return true;
 }
 
+// The piece of on-sheet columns [first, last] (first and last on the sheet), with its sums.
+StripePiece piece_over(const PipeSearch& search, std::uint16_t first, std::uint16_t last) {
+    StripePiece piece;
+    piece.first = first;
+    piece.last = last;
+    piece.s_first = search.s[first];
+    piece.s_last = search.s[last];
+    for (std::uint16_t u = first; u <= last; ++u) {
+        if (!search.on_sheet[u]) continue;
+        const std::int64_t s = search.s[u], w = search.w[u];
+        ++piece.columns;
+        piece.sum_s += s;
+        piece.sum_w += w;
+        piece.sum_ss += s * s;
+        piece.sum_sw += s * w;
+    }
+    return piece;
+}
+
+// Seabeds open (PieceSettings::seabed_laser_open): near the sheets' crossing a resting pipe's
+// silhouette end, at its mid-height, can land on the other laser's seabed row, and the stripe runs
+// from that seabed stripe into the pipe's arc without a jump: one piece. A piece whose first (or
+// last) columns lie in the seabed peak's rows and whose others do not is split where it leaves
+// them: the seabed stripe and the arc become pieces of their own. A piece that only crosses the
+// rows on the way (a flank running on towards a seabed behind them) is left whole. Returns false
+// if the pieces no longer fit the table. Not inlined: inside find_pipe_segment it changed the code
+// of the per-column loops there, and every frame paid 5,100 more M7 instructions.
+[[gnu::noinline]] bool split_off_seabed_row_ends(const ColumnCentres& centres, RowRange rows, PipeSearch& search) {
+    const auto in_rows = [&](std::uint16_t u) {
+        const std::int32_t row = centres.v_q8[u] >> 8;
+        return row >= rows.top && row <= rows.bottom;
+    };
+    for (int i = static_cast<int>(search.piece_count) - 1; i >= 0; --i) {
+        const StripePiece piece = search.pieces[static_cast<std::size_t>(i)];
+        // The first and last on-sheet columns out of the rows: the piece's core.
+        int core_first = -1, core_last = -1;
+        for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
+            if (!search.on_sheet[u] || in_rows(u)) continue;
+            if (core_first < 0) core_first = u;
+            core_last = u;
+        }
+        if (core_first < 0) continue;  // all of it in the rows: a seabed stripe already
+        // The on-sheet columns just outside the core, if any (the ends in the rows).
+        int before = core_first - 1, after = core_last + 1;
+        while (before >= piece.first && !search.on_sheet[static_cast<std::size_t>(before)]) --before;
+        while (after <= piece.last && !search.on_sheet[static_cast<std::size_t>(after)]) ++after;
+        const bool head = before >= piece.first, tail = after <= piece.last;
+        if (!head && !tail) continue;
+        const int extra = (head ? 1 : 0) + (tail ? 1 : 0);
+        if (search.piece_count + extra > kMaxPieces) return false;
+        for (int k = static_cast<int>(search.piece_count) - 1; k > i; --k) {
+            search.pieces[static_cast<std::size_t>(k + extra)] = search.pieces[static_cast<std::size_t>(k)];
+        }
+        int at = i;
+        if (head) search.pieces[static_cast<std::size_t>(at++)] = piece_over(search, piece.first, static_cast<std::uint16_t>(before));
+        search.pieces[static_cast<std::size_t>(at++)] =
+            piece_over(search, static_cast<std::uint16_t>(core_first), static_cast<std::uint16_t>(core_last));
+        if (tail) search.pieces[static_cast<std::size_t>(at)] = piece_over(search, static_cast<std::uint16_t>(after), piece.last);
+        search.piece_count = static_cast<std::uint8_t>(search.piece_count + extra);
+    }
+    return true;
+}
+
 // True if a column just beyond the segment end (within the gap tolerance) left the region.
 bool runs_out_of_region(const ColumnCentres& centres, std::uint16_t width, const PipeSegment& segment, std::uint8_t gap) {
     for (int k = 1; k <= gap + 1; ++k) {
@@ -587,7 +650,9 @@ void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const 
         ++valid;
     }
     if (valid == 0) return;
-    if (!split_into_pieces(centres, width, settings, search)) {
+    const bool split_at_rows = settings.seabed_laser_open && settings.seabed_peak_rows.top <= settings.seabed_peak_rows.bottom;
+    if (!split_into_pieces(centres, width, settings, search) ||
+        (split_at_rows && !split_off_seabed_row_ends(centres, settings.seabed_peak_rows, search))) {
         search.status = StripeStatus::TooFragmented;
         return;
     }

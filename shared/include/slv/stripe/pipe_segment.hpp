@@ -74,7 +74,8 @@ struct PieceSettings {
     // laser's seabed stripe may lie. Raised pieces in them at a pipe segment's ends are a seabed
     // stripe, not the flank. With seabed_level_only and no other_stripe line (the other laser's
     // seabed stripe, bowed by refraction, fits no line on this sheet), pieces in them are that
-    // stripe too.
+    // stripe too. A piece whose first or last columns lie in them and whose others do not is split
+    // where it leaves them (a pipe's arc that runs on into a seabed stripe without a jump).
     RowRange seabed_peak_rows{1, 0};
 };
 
