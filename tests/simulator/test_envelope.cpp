@@ -531,3 +531,28 @@ TEST_CASE("envelope: pipes whose ends come close to the open seabeds' stripes ar
     CHECK(all.noisy.expected_found >= 3);
     CHECK(all.clean.boundary_within_1_fraction() >= 0.95);
 }
+
+// Seabeds open, a walk that runs on into a seabed stripe (refused at 86c3dd9): seed 1's altitude
+// #36, where each arc joins a seabed stripe with no jump (its silhouette end on the other laser's
+// seabed row), and diameter #56, whose flank's walk stepped onto the seabed stripe three rows off
+// it; each walk now ends where the stripe joined it (PipeEndStop::SeabedStripe). Seed 2's
+// diameter #58 holds a wide pipe's shallow flank that crosses the seabed stripe's rows, level
+// enough to look like one: the first version of the rule cut its walk there, 108 columns inside
+// the silhouette, in the noisy image. It must stay walked to its end.
+TEST_CASE("envelope: walks that run on into a seabed stripe end where they joined it", "[sim][envelope-safety]") {
+    std::vector<Sweep> sweeps = converging_frames({{"altitude", {36}}, {"diameter", {56}}});
+    SweepOptions seed2;
+    seed2.seed = 2;
+    Sweep wide = build_sweep(*find_sweep("diameter"), Mounting::Converging, seed2);
+    REQUIRE(wide.cases.size() > 58);
+    wide.cases = {wide.cases[58]};
+    sweeps.push_back(std::move(wide));
+    const SweepSummary all = converging_run(sweeps, false, 3);
+    CHECK(all.clean.wrong_sheet == 0);
+    CHECK(all.noisy.wrong_sheet == 0);
+    CHECK(all.clean.expected_found == 3);
+    CHECK(all.noisy.expected_found >= 2);
+    // Every boundary point of every frame found lies within 2 columns of the truth.
+    CHECK(all.clean.boundary_abs_max <= 2.0);
+    CHECK(all.noisy.boundary_abs_max <= 2.0);
+}

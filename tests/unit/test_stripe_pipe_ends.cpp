@@ -3,9 +3,12 @@
 // join the pipe; a shadow, noise or the seabed line stop the walk.
 #include <catch2/catch.hpp>
 
+#include <memory>
+
 #include "frame_painter.hpp"
 #include "linear_sheet.hpp"
 #include "slv/stripe/extractor.hpp"
+#include "slv/stripe/pipe_ends.hpp"
 
 using namespace slv::stripe;
 using slv::test::FramePainter;
@@ -229,4 +232,101 @@ TEST_CASE("a profile without a pipe segment is not walked", "[stripe][pipe_ends]
     REQUIRE(r.status == FrameStatus::PipeOnOneStripe);
     CHECK(r.stripes[1].pipe_end_stop[0] == PipeEndStop::NotRun);
     CHECK(r.stripes[1].pipe_end_added[1] == 0);
+}
+
+namespace {
+
+// A hand-built pipe search over laser 1's stripe for extend_pipe_ends alone: the segment's centres
+// (row 160, columns 120..200) and the seabed stripe's (row 180, columns 0..89), all on the sheet.
+struct WalkCase {
+    FramePainter frame{kWidth, kHeight, 8};
+    ColumnCentres centres{};
+    PipeSearch search{};
+    std::array<ColumnClass, slv::image::kMaxWidth> classes{};
+
+    void centre(int u, double row, ColumnClass cls) {
+        const auto cu = static_cast<std::size_t>(u);
+        centres.state[cu] = ColumnState::Valid;
+        centres.v_q8[cu] = static_cast<std::int32_t>(row * 256.0 + 64.0);
+        centres.peak[cu] = static_cast<std::uint8_t>(8 + kBright);
+        search.on_sheet[cu] = true;
+        classes[cu] = cls;
+    }
+};
+
+}  // namespace
+
+TEST_CASE("seabeds open: a flank that runs on into a seabed stripe ends where it joins it", "[stripe][pipe_ends]") {
+    // The flank comes down from the top (row 160 at column 120) two thirds of a row a column and
+    // joins the bright seabed stripe at row 180 at column 90 with no jump (near the sheets'
+    // crossing, a silhouette end on the other laser's seabed row looks so).
+    auto c = std::make_unique<WalkCase>();
+    for (int u = 0; u < kWidth; ++u) {
+        const auto cu = static_cast<std::uint16_t>(u);
+        if (u <= 90) {
+            c->frame.tent(cu, q8(180), 3, kBright);
+        } else if (u < 120) {
+            c->frame.tent(cu, static_cast<std::int32_t>((160.0 + (120 - u) * 2.0 / 3.0) * 256.0 + 64.0), 3, kBright);
+        } else if (u <= 200) {
+            c->frame.tent(cu, q8(160), 3, kBright);
+        }
+    }
+    for (int u = 0; u <= 89; ++u) c->centre(u, 180.0, ColumnClass::Seabed);
+    for (int u = 120; u <= 200; ++u) c->centre(u, 160.0, ColumnClass::Pipe);
+    c->search.status = StripeStatus::PipeFound;
+    c->search.segment = PipeSegment{120, 200};
+    EndSettings settings;
+    settings.min_depth_mm = 300;
+    settings.max_depth_mm = 1200;
+    settings.max_columns = 64;
+    const RowRange region{100, 250};
+    // The seabed's laser known, and no seabed line: the walk follows the seabed stripe as flank.
+    auto known = std::make_unique<WalkCase>(*c);
+    PipeEnds ends;
+    extend_pipe_ends(known->frame.view(), region, small_geometry().table(0), settings, known->search, known->centres, known->classes, ends);
+    CHECK(ends.stop[0] == PipeEndStop::Limit);
+    CHECK(ends.stop[1] == PipeEndStop::Faded);
+    // Seabeds open, the seabed stripe's rows told: the walk goes back to where the flank joined it.
+    settings.seabed_open = true;
+    settings.seabed_rows = RowRange{176, 184};
+    extend_pipe_ends(c->frame.view(), region, small_geometry().table(0), settings, c->search, c->centres, c->classes, ends);
+    CHECK(ends.stop[0] == PipeEndStop::SeabedStripe);
+    CHECK(ends.stop[1] == PipeEndStop::Faded);
+    CHECK(c->search.segment.first_column >= 89);
+    CHECK(c->search.segment.first_column <= 93);
+    CHECK(ends.added[0] == 120 - c->search.segment.first_column);
+    for (int u = 60; u <= 88; ++u) {
+        INFO("column " << u);
+        CHECK(c->classes[static_cast<std::size_t>(u)] == ColumnClass::Seabed);
+    }
+    CHECK(c->classes[100] == ColumnClass::Pipe);  // the flank
+    // The flank's centres, taken by the walk, lie on it.
+    CHECK(std::abs(c->centres.v_q8[105] - static_cast<std::int32_t>((160.0 + 15 * 2.0 / 3.0) * 256.0 + 64.0)) <= 32);
+}
+
+TEST_CASE("seabeds open: a shallow flank that crosses the seabed stripe's rows is walked to its end", "[stripe][pipe_ends]") {
+    // A wide pipe's flank near its silhouette, a tenth of a row a column: from the segment's end
+    // (row 170 at column 150) it comes down into the seabed stripe's rows (176..184) at column 90
+    // and fades at column 60 (row 179). Its centres stay level enough in those rows to look like a
+    // seabed stripe, but nowhere part from the flank's course: it is walked on to its end.
+    auto c = std::make_unique<WalkCase>();
+    const auto row_at = [](int u) { return u >= 150 ? 170.0 : 170.0 + (150 - u) * 0.1; };
+    for (int u = 60; u <= 250; ++u) {
+        c->frame.tent(static_cast<std::uint16_t>(u), static_cast<std::int32_t>(row_at(u) * 256.0 + 64.0), 3, kBright);
+    }
+    for (int u = 150; u <= 250; ++u) c->centre(u, row_at(u), ColumnClass::Pipe);
+    c->search.status = StripeStatus::PipeFound;
+    c->search.segment = PipeSegment{150, 250};
+    EndSettings settings;
+    settings.min_depth_mm = 300;
+    settings.max_depth_mm = 1200;
+    settings.max_columns = 120;
+    settings.seabed_open = true;
+    settings.max_open_columns = 120;
+    settings.seabed_rows = RowRange{176, 184};
+    PipeEnds ends;
+    extend_pipe_ends(c->frame.view(), RowRange{100, 250}, small_geometry().table(0), settings, c->search, c->centres, c->classes, ends);
+    CHECK(ends.stop[0] == PipeEndStop::Faded);
+    CHECK(c->search.segment.first_column == 60);
+    CHECK(c->classes[75] == ColumnClass::Pipe);
 }

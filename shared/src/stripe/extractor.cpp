@@ -75,18 +75,59 @@ bool near_seabed_stripe(const std::array<StripeProfile, 2>& stripes, std::int32_
 // (`seabeds`), a pipe centre must have no seabed centre within `margin` rows in the columns around
 // it. (A pipe in front of the sheets' crossing on a seabed behind it runs down between the two
 // seabed stripes' rows in the columns the seabeds leave.)
+// The columns of a pipe segment [first, last] that are tested against the seabed stripes: at an end
+// where the stripe ran on as a seabed stripe (PipeEndStop::SeabedStripe), the columns from that end
+// inward up to the first pipe centre out of the seabeds' rows are where it joined that stripe (in
+// either reading the pipe ends there, but their centres may hold its light) and are left out.
+struct TestedColumns {
+    std::int32_t first = 0, last = -1;
+};
+TestedColumns tested_columns(const StripeProfile& profile, RowRange seabeds) {
+    const auto clear_row = [&](std::uint32_t u) {
+        const std::int32_t v = profile.centre_v_q8[u] >> 8;
+        return profile.column_class[u] == ColumnClass::Pipe && (v < seabeds.top || v > seabeds.bottom);
+    };
+    std::int32_t first = profile.pipe.first_column, last = profile.pipe.last_column;
+    if (profile.pipe_end_stop[0] == PipeEndStop::SeabedStripe) {
+        while (first <= last && !clear_row(static_cast<std::uint32_t>(first))) ++first;
+    }
+    if (profile.pipe_end_stop[1] == PipeEndStop::SeabedStripe) {
+        while (last >= first && !clear_row(static_cast<std::uint32_t>(last))) --last;
+    }
+    return TestedColumns{first, last};
+}
+
 bool pipe_clear_of_seabeds(const StripeProfile& profile, const std::array<StripeProfile, 2>& stripes, RowRange seabeds,
                            std::int32_t margin) {
     if (profile.status != StripeStatus::PipeFound) return false;
-    if (profile.pipe_end_stop[0] != PipeEndStop::Faded || profile.pipe_end_stop[1] != PipeEndStop::Faded) return false;
+    const auto seen = [](PipeEndStop stop) { return stop == PipeEndStop::Faded || stop == PipeEndStop::SeabedStripe; };
+    if (!seen(profile.pipe_end_stop[0]) || !seen(profile.pipe_end_stop[1])) return false;
     const auto clear = [&](std::int32_t u, std::int32_t v_q8) {
         const std::int32_t v = v_q8 >> 8;
         return v < seabeds.top || v > seabeds.bottom || !near_seabed_stripe(stripes, u, v, margin);
     };
-    for (std::uint32_t u = profile.pipe.first_column; u <= profile.pipe.last_column; ++u) {
-        if (profile.column_class[u] == ColumnClass::Pipe && !clear(static_cast<std::int32_t>(u), profile.centre_v_q8[u])) return false;
+    const TestedColumns tested = tested_columns(profile, seabeds);
+    if (tested.first > tested.last) return false;  // nothing of the pipe clear of the seabeds' rows
+    for (std::int32_t u = tested.first; u <= tested.last; ++u) {
+        const auto cu = static_cast<std::size_t>(u);
+        if (profile.column_class[cu] == ColumnClass::Pipe && !clear(u, profile.centre_v_q8[cu])) return false;
     }
-    return clear(profile.pipe.first_column, profile.pipe.first_v_q8) && clear(profile.pipe.last_column, profile.pipe.last_v_q8);
+    return (profile.pipe_end_stop[0] == PipeEndStop::SeabedStripe || clear(profile.pipe.first_column, profile.pipe.first_v_q8)) &&
+           (profile.pipe_end_stop[1] == PipeEndStop::SeabedStripe || clear(profile.pipe.last_column, profile.pipe.last_v_q8));
+}
+
+// Drops the centres of the columns where a pipe joined a seabed stripe (tested_columns leaves them
+// out); its boundary points stay.
+void drop_joined_columns(StripeProfile& profile, RowRange seabeds) {
+    const TestedColumns tested = tested_columns(profile, seabeds);
+    for (std::int32_t u = profile.pipe.first_column; u <= profile.pipe.last_column; ++u) {
+        if (u >= tested.first && u <= tested.last) continue;
+        const auto cu = static_cast<std::size_t>(u);
+        if (profile.column_class[cu] != ColumnClass::Pipe) continue;
+        profile.column_class[cu] = ColumnClass::None;
+        profile.centre_v_q8[cu] = 0;
+        profile.peak[cu] = 0;
+    }
 }
 
 // Attribution::SeabedAmbiguous: a raised piece off the pipe segment in the seabeds' rows is a
@@ -296,6 +337,8 @@ const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
                       pipe_clear_of_seabeds(result_.stripes[1], result_.stripes, seabeds, near_rows);
         drop_raised_in_seabed_rows(result_.stripes[0], seabeds);
         drop_raised_in_seabed_rows(result_.stripes[1], seabeds);
+        drop_joined_columns(result_.stripes[0], seabeds);
+        drop_joined_columns(result_.stripes[1], seabeds);
         const auto inside = [&](RowRange r) { return r.top > r.bottom || (r.top >= seabeds.top && r.bottom <= seabeds.bottom); };
         behind_refutes = !inside(rows_behind_seabed(behind_pieces[0], result_.stripes[1])) ||
                          !inside(rows_behind_seabed(behind_pieces[1], result_.stripes[0]));
@@ -498,6 +541,13 @@ void StripeExtractor::find_pipe_ends(const image::ImageView& frame, const Stripe
         end_settings.min_depth_mm = settings_.min_depth_mm;
         end_settings.max_depth_mm = settings_.max_depth_mm;
         end_settings.seabed_open = seabed_laser_open;
+        if (seabed_laser_open) {
+            // The seabed stripe taken for this laser's lies within search_rows of its peak's row
+            // (a pipe's arc may pass the wider seabed_peak_rows at a shallow slope).
+            RowSpan seabed_peak;
+            seabed_peak.add(region.seabed_peak_row);
+            end_settings.seabed_rows = seabed_peak.range(end_settings.search_rows);
+        }
         // The threshold follows the stripe's contrast (a quarter of Otsu's margin over the
         // background, from min_excess to min_centre_excess): a dim stripe in turbid water fades to
         // a few DN before the silhouette, and a bright one spills that much into the column beyond.

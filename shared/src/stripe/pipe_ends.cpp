@@ -71,6 +71,66 @@ bool cross_section(const image::ImageView& image, std::int32_t u, std::int32_t r
     return true;
 }
 
+// Seabeds open: the walk has taken more than max_row_columns level centres in a row in the seabed
+// stripe's rows, up to `last`. Back from `last`, a seabed stripe's centres lie within a pixel of
+// the mean of the next four towards `last` (a tilted or speckled stripe too); the first column
+// off it is the flank's last, where the flank joined the stripe. Returns that column, or -1 if
+// every column walked lies smoothly on the run (a shallow flank, as a wide pipe's crossing the
+// seabed stripe's rows, as likely as a seabed stripe).
+std::int32_t joined_seabed_stripe(const ColumnCentres& centres, int dir, std::int32_t walk_start, std::int32_t last) {
+    constexpr std::int32_t kMeanColumns = 4;
+    // The walk took more than max_row_columns (>= kMeanColumns) columns up to `last`.
+    // A column the walk skipped (a gap) has no centre of its own: it neither counts nor is taken.
+    const auto valid = [&](std::int32_t u) { return centres.state[static_cast<std::size_t>(u)] == ColumnState::Valid; };
+    for (std::int32_t joined = last - dir * kMeanColumns; joined != walk_start; joined -= dir) {
+        if (!valid(joined)) continue;
+        std::int32_t sum = 0, n = 0;  // <= 4 rows x 2^18
+        for (std::int32_t k = 1; k <= kMeanColumns; ++k) {
+            if (!valid(joined + dir * k)) continue;
+            sum += centres.v_q8[static_cast<std::size_t>(joined + dir * k)];
+            ++n;
+        }
+        if (n > 0 && abs32(centres.v_q8[static_cast<std::size_t>(joined)] - sum / n) > 256) return joined;
+    }
+    return -1;
+}
+
+// The walk followed a seabed stripe from the column after `joined` to `last`: the end goes back to
+// `joined` and those columns are given back to the seabed. If, beyond `joined`, the flank's curve
+// as it was where the level run began (`course`) goes on in a cross-section that is not the seabed
+// stripe's (more than 3 rows off it), the flank runs on past the seabed stripe and its end is not
+// seen there (OffCurve); otherwise the pipe ends where it joined it (SeabedStripe).
+PipeEndStop back_to_seabed_stripe(const image::ImageView& image, RowRange region, const EndSettings& settings, PipeSearch& search,
+                                  ColumnCentres& centres, std::array<ColumnClass, image::kMaxWidth>& classes, int dir,
+                                  std::int32_t walk_start, std::int32_t joined, std::int32_t last, const History& course,
+                                  std::uint8_t& added) {
+    for (std::int32_t c = joined + dir; c != last + dir; c += dir) {
+        const auto cc = static_cast<std::size_t>(c);
+        classes[cc] = centres.state[cc] == ColumnState::Valid && search.on_sheet[cc] ? ColumnClass::Seabed : ColumnClass::None;
+    }
+    if (dir < 0) {
+        search.segment.first_column = static_cast<std::uint16_t>(joined);
+    } else {
+        search.segment.last_column = static_cast<std::uint16_t>(joined);
+    }
+    added = static_cast<std::uint8_t>((joined - walk_start) * dir);  // <= the columns walked
+    constexpr std::int32_t kProbeColumns = 4;
+    const std::int32_t reach = std::int32_t{settings.search_rows} + settings.centre_rows + 4;
+    for (std::int32_t k = 1; k <= kProbeColumns; ++k) {
+        const std::int32_t u = joined + dir * k;
+        if (u < 0 || u >= image.width) break;
+        const std::int32_t predicted = course.predict(u);
+        const std::int32_t row = (predicted + 128) >> 8;
+        if (row - reach < region.top || row + reach > region.bottom) break;
+        Candidate found;
+        if (!cross_section(image, u, row, settings, found) || abs32(found.v_q8 - predicted) > settings.max_offset_q8) continue;
+        const auto cu = static_cast<std::size_t>(u);
+        const bool seabed_stripe = centres.state[cu] == ColumnState::Valid && abs32(centres.v_q8[cu] - found.v_q8) <= 3 * 256;
+        if (!seabed_stripe) return PipeEndStop::OffCurve;
+    }
+    return PipeEndStop::SeabedStripe;
+}
+
 // Walks from one end of the segment (dir -1: from first_column leftwards, +1: from last_column
 // rightwards) and returns why it stopped; `added` is how many columns the end moved (columns taken
 // and the gaps between them).
@@ -100,6 +160,14 @@ PipeEndStop walk(const image::ImageView& image, RowRange region, const triangula
     int on_line = 0;  // seabed_open: consecutive columns on the seabed line, skipped
     int foot = 0;     // columns taken below the seabed tolerance (the flank's foot)
     std::int32_t last_taken = end;
+    // Seabeds open: the run of columns taken in a row in the seabed stripe's rows that stay level
+    // (within 1.5 px of the run's first centre: a seabed stripe, not a flank), and the walk's
+    // course before it.
+    constexpr std::int32_t kLevelQ8 = 384;
+    bool watch_rows = settings.seabed_open && settings.seabed_rows.top <= settings.seabed_rows.bottom;
+    int level_run = 0;
+    std::int32_t run_first_v_q8 = 0;
+    History before_run = history;
     const std::int32_t max_columns = settings.seabed_open ? settings.max_open_columns : settings.max_columns;
     for (std::int32_t step = 1;; ++step) {
         const std::int32_t u = end + dir * step;
@@ -155,6 +223,13 @@ PipeEndStop walk(const image::ImageView& image, RowRange region, const triangula
         }
         on_line = 0;
         if (step > max_columns) return PipeEndStop::Limit;
+        const std::int32_t found_row = found.v_q8 >> 8;
+        const bool in_rows = watch_rows && found_row >= settings.seabed_rows.top && found_row <= settings.seabed_rows.bottom;
+        if (in_rows && (level_run == 0 || abs32(found.v_q8 - run_first_v_q8) > kLevelQ8)) {
+            level_run = 0;
+            run_first_v_q8 = found.v_q8;
+            before_run = history;
+        }
         // Taken: the column joins the pipe segment.
         if (centres.state[cu] == ColumnState::Valid && !search.on_sheet[cu] && search.columns_off_sheet > 0) {
             --search.columns_off_sheet;  // counted off the sheet before: now on it
@@ -179,6 +254,15 @@ PipeEndStop walk(const image::ImageView& image, RowRange region, const triangula
         history.push(u, found.v_q8);
         failure = PipeEndStop::NotRun;
         gap = 0;
+        level_run = in_rows ? level_run + 1 : 0;
+        if (level_run > settings.max_row_columns) {
+            const std::int32_t joined = joined_seabed_stripe(centres, dir, end, u);
+            if (joined >= 0) {
+                return back_to_seabed_stripe(image, region, settings, search, centres, classes, dir, end, joined, u, before_run, added);
+            }
+            watch_rows = false;  // a shallow flank: walked on as before
+            level_run = 0;
+        }
     }
 }
 

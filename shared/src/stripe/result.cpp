@@ -56,6 +56,7 @@ const char* describe(PipeEndStop stop) {
         case PipeEndStop::RegionEdge: return "search reaches the stripe region's border";
         case PipeEndStop::ImageEdge: return "image border";
         case PipeEndStop::Limit: return "column limit reached, stripe goes on";
+        case PipeEndStop::SeabedStripe: return "the stripe runs on as a seabed stripe, no flank past it";
     }
     return "unknown pipe end stop";
 }

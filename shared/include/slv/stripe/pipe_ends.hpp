@@ -56,6 +56,13 @@ struct EndSettings {
     bool seabed_open = false;
     std::uint8_t max_line_columns = 3;
     std::uint8_t max_open_columns = 96;   // <= 255 - max_line_columns - max_gap
+    // With seabed_open: the rows of the seabed stripe around the seabed peak (top > bottom: none).
+    // A walk that takes more than max_row_columns centres in a row in them, each within 1.5 px of
+    // the first, follows a seabed stripe (the other laser's, which on this sheet is no seabed
+    // line): the end goes back to where the flank joined it (PipeEndStop::SeabedStripe), unless
+    // the flank's curve goes on past it (OffCurve).
+    RowRange seabed_rows{1, 0};
+    std::uint8_t max_row_columns = 12;  // >= 4
 };
 
 struct PipeEnds {

@@ -52,6 +52,10 @@ enum class PipeEndStop : std::uint8_t {
     RegionEdge,  // the search reaches the stripe region's top or bottom row
     ImageEdge,   // the next column is outside the image
     Limit,       // EndSettings::max_columns added and the stripe goes on
+    // Seabeds open: the stripe runs on as a seabed stripe (EndSettings::max_row_columns level
+    // centres in its rows) and no flank goes on past it: the end is where it joined that stripe,
+    // the same column whichever laser that seabed stripe is.
+    SeabedStripe,
 };
 
 // Why the extractor refused the reading the attribution took (the frame is then StripesAmbiguous
