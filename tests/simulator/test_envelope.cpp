@@ -436,11 +436,14 @@ TEST_CASE("envelope: a seabed at the crossing whose two stripes part puts no cen
 // pipe's silhouette. Before, all three were refused ("pipe not seen whole clear of the seabeds").
 namespace {
 
-// The converging sweeps' frames `indices` of each named sweep (seed 1).
-std::vector<Sweep> converging_frames(const std::vector<std::pair<const char*, std::vector<int>>>& chosen) {
-    std::vector<Sweep> sweeps;
+// The converging sweeps' frames `indices` of each named sweep (seed 1, or `seed`), appended to `to`.
+std::vector<Sweep> converging_frames(const std::vector<std::pair<const char*, std::vector<int>>>& chosen, std::uint64_t seed = 1,
+                                     std::vector<Sweep> to = {}) {
+    std::vector<Sweep>& sweeps = to;
+    SweepOptions options;
+    options.seed = seed;
     for (const auto& [name, indices] : chosen) {
-        Sweep s = build_sweep(*find_sweep(name), Mounting::Converging, SweepOptions{});
+        Sweep s = build_sweep(*find_sweep(name), Mounting::Converging, options);
         std::vector<decltype(s.cases)::value_type> kept;
         for (const int index : indices) {
             REQUIRE(static_cast<int>(s.cases.size()) > index);
@@ -515,15 +518,8 @@ TEST_CASE("envelope: pipe stripes that run through each other are followed and p
 // region, behind that laser's seabed line (a piece there that the other laser's pipe explains
 // refutes nothing), and diameter #57.
 TEST_CASE("envelope: pipes whose ends come close to the open seabeds' stripes are found", "[sim][envelope-safety]") {
-    std::vector<Sweep> sweeps = converging_frames({{"altitude", {37}}, {"diameter", {57}}});
-    SweepOptions seed2;
-    seed2.seed = 2;
-    for (const auto& [name, index] : {std::pair{"altitude", 34}, std::pair{"diameter", 57}}) {
-        Sweep s = build_sweep(*find_sweep(name), Mounting::Converging, seed2);
-        REQUIRE(static_cast<int>(s.cases.size()) > index);
-        s.cases = {s.cases[static_cast<std::size_t>(index)]};
-        sweeps.push_back(std::move(s));
-    }
+    const std::vector<Sweep> sweeps =
+        converging_frames({{"altitude", {34}}, {"diameter", {57}}}, 2, converging_frames({{"altitude", {37}}, {"diameter", {57}}}));
     const SweepSummary all = converging_run(sweeps, false, 4);
     CHECK(all.clean.wrong_sheet == 0);
     CHECK(all.noisy.wrong_sheet == 0);
@@ -540,13 +536,8 @@ TEST_CASE("envelope: pipes whose ends come close to the open seabeds' stripes ar
 // enough to look like one: the first version of the rule cut its walk there, 108 columns inside
 // the silhouette, in the noisy image. It must stay walked to its end.
 TEST_CASE("envelope: walks that run on into a seabed stripe end where they joined it", "[sim][envelope-safety]") {
-    std::vector<Sweep> sweeps = converging_frames({{"altitude", {36}}, {"diameter", {56}}});
-    SweepOptions seed2;
-    seed2.seed = 2;
-    Sweep wide = build_sweep(*find_sweep("diameter"), Mounting::Converging, seed2);
-    REQUIRE(wide.cases.size() > 58);
-    wide.cases = {wide.cases[58]};
-    sweeps.push_back(std::move(wide));
+    const std::vector<Sweep> sweeps =
+        converging_frames({{"diameter", {58}}}, 2, converging_frames({{"altitude", {36}}, {"diameter", {56}}}));
     const SweepSummary all = converging_run(sweeps, false, 3);
     CHECK(all.clean.wrong_sheet == 0);
     CHECK(all.noisy.wrong_sheet == 0);

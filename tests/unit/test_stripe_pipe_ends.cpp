@@ -254,6 +254,15 @@ struct WalkCase {
     }
 };
 
+// The walk's settings for the test sheet's depth range, walking at most `max_columns`.
+EndSettings walk_settings(std::uint8_t max_columns) {
+    EndSettings settings;
+    settings.min_depth_mm = 300;
+    settings.max_depth_mm = 1200;
+    settings.max_columns = max_columns;
+    return settings;
+}
+
 }  // namespace
 
 TEST_CASE("seabeds open: a flank that runs on into a seabed stripe ends where it joins it", "[stripe][pipe_ends]") {
@@ -275,10 +284,7 @@ TEST_CASE("seabeds open: a flank that runs on into a seabed stripe ends where it
     for (int u = 120; u <= 200; ++u) c->centre(u, 160.0, ColumnClass::Pipe);
     c->search.status = StripeStatus::PipeFound;
     c->search.segment = PipeSegment{120, 200};
-    EndSettings settings;
-    settings.min_depth_mm = 300;
-    settings.max_depth_mm = 1200;
-    settings.max_columns = 64;
+    EndSettings settings = walk_settings(64);
     const RowRange region{100, 250};
     // The seabed's laser known, and no seabed line: the walk follows the seabed stripe as flank.
     auto known = std::make_unique<WalkCase>(*c);
@@ -317,10 +323,7 @@ TEST_CASE("seabeds open: a shallow flank that crosses the seabed stripe's rows i
     for (int u = 150; u <= 250; ++u) c->centre(u, row_at(u), ColumnClass::Pipe);
     c->search.status = StripeStatus::PipeFound;
     c->search.segment = PipeSegment{150, 250};
-    EndSettings settings;
-    settings.min_depth_mm = 300;
-    settings.max_depth_mm = 1200;
-    settings.max_columns = 120;
+    EndSettings settings = walk_settings(120);
     settings.seabed_open = true;
     settings.max_open_columns = 120;
     settings.seabed_rows = RowRange{176, 184};
