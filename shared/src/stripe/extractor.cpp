@@ -24,6 +24,13 @@ struct RowSpan {
     }
 };
 
+// The rows within `margin` of `row`, clamped to 0..65535.
+RowRange rows_around(std::int32_t row, std::int32_t margin) {
+    RowSpan span;
+    span.add(row);
+    return span.range(margin);
+}
+
 // Attribution::SeabedAmbiguous: the rows of both seabed stripes (either laser's), widened by the
 // rows the walk to a pipe end searches and centres on (a stripe there would have been seen). A
 // pipe centre in them could belong to either seabed's stripe.
@@ -69,12 +76,6 @@ bool near_seabed_stripe(const std::array<StripeProfile, 2>& stripes, std::int32_
     return false;
 }
 
-// The pipe is the same whichever laser each seabed is if its segment is whole (both ends where its
-// stripe fades, not at a seabed line or a region's edge, which move with the seabeds) and no
-// centre of it, boundary points included, lies near either seabed stripe: in the seabeds' rows
-// (`seabeds`), a pipe centre must have no seabed centre within `margin` rows in the columns around
-// it. (A pipe in front of the sheets' crossing on a seabed behind it runs down between the two
-// seabed stripes' rows in the columns the seabeds leave.)
 // The columns of a pipe segment [first, last] that are tested against the seabed stripes: at an end
 // where the stripe ran on as a seabed stripe (PipeEndStop::SeabedStripe), the columns from that end
 // inward up to the first pipe centre out of the seabeds' rows are where it joined that stripe (in
@@ -97,6 +98,13 @@ TestedColumns tested_columns(const StripeProfile& profile, RowRange seabeds) {
     return TestedColumns{first, last};
 }
 
+// The pipe is the same whichever laser each seabed is if its segment is whole (both ends where its
+// stripe fades or joins a seabed stripe, not at a seabed line or a region's edge, which move with
+// the seabeds) and no centre of it, boundary points included, lies near either seabed stripe: in
+// the seabeds' rows (`seabeds`), a pipe centre must have no seabed centre within `margin` rows in
+// the columns around it. The columns where it joined a seabed stripe are not tested
+// (tested_columns). (A pipe in front of the sheets' crossing on a seabed behind it runs down
+// between the two seabed stripes' rows in the columns the seabeds leave.)
 bool pipe_clear_of_seabeds(const StripeProfile& profile, const std::array<StripeProfile, 2>& stripes, RowRange seabeds,
                            std::int32_t margin) {
     if (profile.status != StripeStatus::PipeFound) return false;
@@ -494,9 +502,8 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
                                        settings_.max_seabed_step_mm, seabed_laser_open};
     if (seabed_laser_open) {
         // Rows the walk searches and centres on around the seabed peak (as seabed_rows() widens).
-        RowSpan seabed_peak;
-        seabed_peak.add(region.seabed_peak_row);
-        piece_settings.seabed_peak_rows = seabed_peak.range(std::int32_t{EndSettings{}.search_rows} + EndSettings{}.centre_rows);
+        piece_settings.seabed_peak_rows =
+            rows_around(region.seabed_peak_row, std::int32_t{EndSettings{}.search_rows} + EndSettings{}.centre_rows);
     }
     find_pipe_segment(centres_, frame.width, sheet, piece_settings, pipe_search_, profile.column_class);
     find_pipe_ends(frame, region, sheet, seabed_laser_open, profile);
@@ -544,9 +551,7 @@ void StripeExtractor::find_pipe_ends(const image::ImageView& frame, const Stripe
         if (seabed_laser_open) {
             // The seabed stripe taken for this laser's lies within search_rows of its peak's row
             // (a pipe's arc may pass the wider seabed_peak_rows at a shallow slope).
-            RowSpan seabed_peak;
-            seabed_peak.add(region.seabed_peak_row);
-            end_settings.seabed_rows = seabed_peak.range(end_settings.search_rows);
+            end_settings.seabed_rows = rows_around(region.seabed_peak_row, end_settings.search_rows);
         }
         // The threshold follows the stripe's contrast (a quarter of Otsu's margin over the
         // background, from min_excess to min_centre_excess): a dim stripe in turbid water fades to

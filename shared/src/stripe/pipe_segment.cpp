@@ -95,6 +95,15 @@ std::int32_t score_line(const PipeSearch& search, const SeabedLine* own, const S
     return score;
 }
 
+// One on-sheet column's centre (s', w') added to a piece's count and fit sums.
+inline void add_column(StripePiece& piece, std::int64_t s, std::int64_t w) {
+    ++piece.columns;
+    piece.sum_s += s;
+    piece.sum_w += w;
+    piece.sum_ss += s * s;
+    piece.sum_sw += s * w;
+}
+
 // Splits the on-sheet centres into pieces. Returns false if there are more pieces than the table holds.
 bool split_into_pieces(const ColumnCentres& centres, std::uint16_t width, const PieceSettings& settings, PipeSearch& search) {
     search.piece_count = 0;
@@ -112,14 +121,9 @@ bool split_into_pieces(const ColumnCentres& centres, std::uint16_t width, const 
             fresh.s_first = search.s[u];
         }
         StripePiece& piece = search.pieces[search.piece_count - 1];
-        const std::int64_t s = search.s[u], w = search.w[u];
         piece.last = u;
         piece.s_last = search.s[u];
-        ++piece.columns;
-        piece.sum_s += s;
-        piece.sum_w += w;
-        piece.sum_ss += s * s;
-        piece.sum_sw += s * w;
+        add_column(piece, search.s[u], search.w[u]);
         last_valid = u;
     }
     return true;
@@ -133,13 +137,7 @@ StripePiece piece_over(const PipeSearch& search, std::uint16_t first, std::uint1
     piece.s_first = search.s[first];
     piece.s_last = search.s[last];
     for (std::uint16_t u = first; u <= last; ++u) {
-        if (!search.on_sheet[u]) continue;
-        const std::int64_t s = search.s[u], w = search.w[u];
-        ++piece.columns;
-        piece.sum_s += s;
-        piece.sum_w += w;
-        piece.sum_ss += s * s;
-        piece.sum_sw += s * w;
+        if (search.on_sheet[u]) add_column(piece, search.s[u], search.w[u]);
     }
     return piece;
 }
