@@ -9,6 +9,8 @@ packages=(
   cmake ninja-build pkg-config g++
   catch2 libbenchmark-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libeigen3-dev
   libopencv-dev
+  # the readers' fuzz targets (the fuzz preset): clang with libFuzzer and the sanitizer runtimes
+  clang libclang-rt-14-dev
   # Cortex-M7 cross build (newlib with C++) and the emulated board
   gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
   qemu-system-arm

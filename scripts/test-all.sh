@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Everything CI checks: install the packages, configure and build the three presets
-# (host-release, host-asan, m7), build QEMU's instruction-count plugin, run every ctest.
+# Everything CI checks: install the packages, configure and build the four presets
+# (host-release, host-asan, m7, fuzz), build QEMU's instruction-count plugin, run every ctest
+# (fuzz: a bounded libFuzzer run of each reader, docs/robustness.md).
 # Goes on after a failure so that one run shows them all; exits non-zero if anything failed.
 set -uo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.." || exit 1
-presets=(host-release host-asan m7)
+presets=(host-release host-asan m7 fuzz)
 failed=()
 
 step() {

@@ -45,6 +45,11 @@ if(NOT SLV_DEVICE_BUILD)
   add_executable(slv_make_golden_vectors tools/make_golden_vectors.cpp)
   target_link_libraries(slv_make_golden_vectors PRIVATE slv_test_support slv_sdk slv_shared)
 
+  # The readers' fuzz targets, here replaying their seed corpora (the fuzz preset runs libFuzzer).
+  if(NOT SLV_BUILD_FUZZERS)
+    add_subdirectory(fuzz)
+  endif()
+
   # OpenCV restatement of the stripe extraction: cross-check reference and benchmark baseline.
   add_subdirectory(opencv)
   target_link_libraries(slv_host_tests PRIVATE slv_opencv_reference)

@@ -1,0 +1,204 @@
+// Writes the fuzzers' seed corpora (tests/fuzz/corpus/<target>/): small, valid inputs of every
+// reader, made by the product's own writers, so that the fuzzers start from files a user has.
+// Run by hand when a format changes:  slv_make_fuzz_seeds tests/fuzz/corpus
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "slv/calibration/calibration_file.hpp"
+#include "slv/io/pgm.hpp"
+#include "slv/pointcloud/cloud_writer.hpp"
+#include "slv/recording/recording_writer.hpp"
+#include "slv/sim/navigation/dvl_protocol.hpp"
+#include "slv/sim/scene/scene_builder.hpp"
+#include "slv/triangulation/compact_table_builder.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void write_text(const fs::path& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out.flush()) {
+        throw std::runtime_error("cannot write " + path.string());
+    }
+}
+
+void write_bytes(const fs::path& path, const std::vector<std::uint8_t>& bytes) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    if (!out.flush()) {
+        throw std::runtime_error("cannot write " + path.string());
+    }
+}
+
+fs::path folder(const fs::path& root, const char* target) {
+    const fs::path dir = root / target;
+    fs::create_directories(dir);
+    return dir;
+}
+
+slv::sim::DvlVelocityReport velocity_report() {
+    slv::sim::DvlVelocityReport report;
+    report.time_ms = 66.7;
+    report.velocity = Eigen::Vector3d(0.31, -0.02, 0.005);
+    report.fom = 0.002;
+    report.covariance = Eigen::Matrix3d::Identity() * 1e-6;
+    report.altitude = 1.2;
+    for (int i = 0; i < 4; ++i) {
+        auto& beam = report.transducers[static_cast<std::size_t>(i)];
+        beam.id = i;
+        beam.velocity = 0.1 * i;
+        beam.distance = 1.3;
+        beam.rssi = -35.0;
+        beam.nsd = -90.0;
+        beam.beam_valid = true;
+    }
+    report.velocity_valid = true;
+    report.time_of_validity_us = 1'767'225'600'000'000;
+    report.time_of_transmission_us = 1'767'225'600'020'000;
+    return report;
+}
+
+void recordings(const fs::path& root) {
+    const fs::path dir = folder(root, "recording");
+    const std::int64_t t0 = 1'767'225'600'000'000;
+    {
+        slv::recording::RecordingWriter writer(dir / "survey.slvrec");
+        slv::recording::RecordingMetadata metadata;
+        metadata.creator = "slv_make_fuzz_seeds";
+        writer.write_metadata(t0, metadata);
+        std::vector<std::uint8_t> pixels(32 * 16);
+        for (std::size_t i = 0; i < pixels.size(); ++i) {
+            pixels[i] = static_cast<std::uint8_t>((i * 37u) & 0xFFu);
+        }
+        writer.write_frame(t0 + 1000, 500, 0, 32, 16, pixels);
+        writer.write_dvl_line(t0 + 2000, slv::sim::velocityReportJsonLine(velocity_report(), slv::sim::DvlJsonFormat::V3_2) + "\n");
+        slv::recording::ImuSampleRecord imu;
+        imu.time_us = t0 + 3000;
+        imu.specific_force_mps2 = {0.01, -0.02, -9.81};
+        writer.write_imu_sample(imu);
+        writer.write_frame(t0 + 12000, 500, 1, 32, 16, pixels);
+        writer.finish();
+    }
+    {
+        slv::recording::RecordingWriter writer(dir / "survey.slvgt", slv::recording::FileKind::GroundTruth);
+        // As the simulator writes it (survey_runner.cpp), cut to two stripe points.
+        const nlohmann::json points = {{"laser", {1, 2}},
+                                       {"piece", {0, 0}},
+                                       {"u", {10.5, 11.5}},
+                                       {"v", {3.25, 9.75}},
+                                       {"surface", {"seabed", "pipe"}},
+                                       {"object_type", {"seabed", "pipe"}},
+                                       {"x_cam", {-1.0, 2.0}},
+                                       {"y_cam", {30.0, -20.0}},
+                                       {"z_cam", {700.0, 640.0}},
+                                       {"x_world", {1.0, 1.1}},
+                                       {"y_world", {2.0, 2.1}},
+                                       {"z_world", {-0.7, -0.6}}};
+        writer.write_ground_truth(t0 + 1000, 0, {{"points", points}});
+        writer.finish();
+    }
+}
+
+void calibrations(const fs::path& root) {
+    const fs::path dir = folder(root, "calibration");
+    slv::calibration::write_calibration(dir / "default.json", slv::calibration::default_calibration());
+}
+
+void images(const fs::path& root) {
+    const fs::path dir = folder(root, "pgm");
+    slv::io::GrayImage image(24, 8);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+        image.pixels[i] = static_cast<std::uint8_t>((i * 11u) & 0xFFu);
+    }
+    write_bytes(dir / "binary.pgm", slv::io::encode_pgm(image));
+    write_text(dir / "ascii.pgm", "P2\n# a comment\n3 2\n255\n0 128 255\n7 8 9\n");
+}
+
+void dvl_lines(const fs::path& root) {
+    const fs::path json_dir = folder(root, "dvl_json");
+    const fs::path serial_dir = folder(root, "dvl_serial");
+    slv::sim::DvlDeadReckoningReport dead_reckoning;
+    dead_reckoning.ts_s = 1767225600.25;
+    dead_reckoning.position = Eigen::Vector3d(1.5, -0.25, 0.125);
+    dead_reckoning.yaw_deg = 12.5;
+    int n = 0;
+    for (const auto format : {slv::sim::DvlJsonFormat::V3, slv::sim::DvlJsonFormat::V3_1, slv::sim::DvlJsonFormat::V3_2}) {
+        write_text(json_dir / ("velocity-" + std::to_string(n) + ".txt"),
+                   slv::sim::velocityReportJsonLine(velocity_report(), format) + "\n");
+        write_text(json_dir / ("dead-reckoning-" + std::to_string(n) + ".txt"),
+                   slv::sim::deadReckoningReportJsonLine(dead_reckoning, format) + "\n");
+        ++n;
+    }
+    write_text(json_dir / "response.txt",
+               "{\"response_to\": \"get_config\", \"success\": true, \"error_message\": \"\", \"result\": "
+               "{\"speed_of_sound\": 1475.0, \"acoustic_enabled\": true, \"dark_mode_enabled\": false, "
+               "\"mounting_rotation_offset\": 0.0, \"range_mode\": \"auto\"}, \"format\": \"json_v3.1\", \"type\": \"response\"}\n");
+    write_text(serial_dir / "velocity.txt", slv::sim::velocityReportSerialLine(velocity_report()) + "\r\n");
+    write_text(serial_dir / "dead-reckoning.txt", slv::sim::deadReckoningReportSerialLine(dead_reckoning) + "\r\n");
+}
+
+void clouds(const fs::path& root) {
+    const fs::path dir = folder(root, "cloud");
+    for (const char* name : {"points.ply", "points.pcd"}) {
+        auto writer = slv::pointcloud::open_cloud_writer(dir / name);
+        for (int i = 0; i < 3; ++i) {
+            slv::pointcloud::CloudPoint point;
+            point.position_m = Eigen::Vector3d(0.1 * i, -0.2, 1.5);
+            point.time_us = 1'767'225'600'000'000 + i;
+            point.intensity = 200.0f;
+            point.frame_index = static_cast<std::uint32_t>(i);
+            point.laser = slv::pointcloud::kLaser1;
+            point.surface = slv::pointcloud::SurfaceClass::Pipe;
+            writer->add(point);
+        }
+        writer->close();
+    }
+}
+
+void compact_tables(const fs::path& root) {
+    const fs::path dir = folder(root, "compact_table");
+    const slv::triangulation::ExactSheetModel model(slv::calibration::default_calibration().geometry);
+    slv::triangulation::CompactTableSettings coarse;  // a coarse grid keeps the seed small
+    coarse.step_u_log2 = 6;
+    coarse.step_v_log2 = 6;
+    for (int laser = 0; laser < 2; ++laser) {
+        write_bytes(dir / ("laser" + std::to_string(laser + 1) + ".bin"),
+                    slv::triangulation::serialise(slv::triangulation::build_compact_table(model, laser, coarse)));
+    }
+}
+
+void scenes(const fs::path& root) {
+    const fs::path dir = folder(root, "scene");
+    for (const auto& name : slv::sim::scene::preset_names()) {
+        write_text(dir / (name + ".json"), slv::sim::scene::preset_scene_json(name).dump(1) + "\n");
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc != 2) {
+        std::cerr << "usage: slv_make_fuzz_seeds CORPUS_DIR   (tests/fuzz/corpus)\n";
+        return 2;
+    }
+    try {
+        const fs::path root = argv[1];
+        recordings(root);
+        calibrations(root);
+        images(root);
+        dvl_lines(root);
+        clouds(root);
+        compact_tables(root);
+        scenes(root);
+    } catch (const std::exception& e) {
+        std::cerr << "slv_make_fuzz_seeds: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}
