@@ -68,6 +68,12 @@ CompactSheetTable build_compact_table(const ExactSheetModel& model, int laser, c
     for (int j = 0; j < nodes_v; ++j)
         for (int i = 0; i < nodes_u; ++i)
             table.nodes[j * nodes_u + i] = all[static_cast<std::size_t>(j + first) * static_cast<std::size_t>(nodes_u) + static_cast<std::size_t>(i)];
+    // E.g. a sheet seen only in the image's last node row leaves a single row of nodes.
+    const CompactTableProblem problem = check_header(table);
+    if (problem != CompactTableProblem::None) {
+        throw std::invalid_argument(std::string("compact table: laser ") + std::to_string(laser + 1) +
+                                    "'s grid is refused: " + describe(problem) + ": use another step or depth range");
+    }
     table.checksum = table_checksum(table);
     return table;
 }
@@ -78,15 +84,15 @@ std::size_t serialised_size(const CompactSheetTable& table) {
 
 std::vector<std::uint8_t> serialise(const CompactSheetTable& table) {
     std::vector<std::uint8_t> out(serialised_size(table));
-    if (store_table(table, out.data(), static_cast<unsigned>(out.size())) != out.size()) {
-        throw std::invalid_argument("compact table: impossible grid, not stored");
+    if (store_table(table, out.data(), out.size()) != out.size()) {
+        throw std::invalid_argument(std::string("compact table not stored: ") + describe(check_header(table)));
     }
     return out;
 }
 
 CompactSheetTable deserialise_compact_table(const std::vector<std::uint8_t>& bytes) {
     CompactSheetTable table;
-    const auto problem = load_table(bytes.data(), static_cast<unsigned>(bytes.size()), table);
+    const auto problem = load_table(bytes.data(), bytes.size(), table);
     if (problem != CompactTableProblem::None) {
         throw std::runtime_error(std::string("compact table (") + std::to_string(bytes.size()) + " bytes): " + describe(problem));
     }

@@ -251,6 +251,8 @@ SettingsCheck StripeExtractor::configure(const ExtractionSettings& settings, con
     }
     const GeometryProblem problem = check_geometry(geometry, settings);
     if (problem != GeometryProblem::None) {
+        // The refused tables may be the ones in use, reloaded in place: none of them is used again.
+        configured_ = false;
         return SettingsCheck{false, "geometry", describe(problem)};
     }
     settings_ = settings;
@@ -273,6 +275,10 @@ DepthHint StripeExtractor::current_hint() const {
 
 const FrameResult& StripeExtractor::extract(const image::ImageView& frame) {
     result_ = FrameResult{};
+    // A table reloaded in place and refused is cleared (load_table): no 3D from it, nothing at all.
+    if (configured_ && !(triangulation::has_cells(*geometry_.lasers[0]) && triangulation::has_cells(*geometry_.lasers[1]))) {
+        configured_ = false;
+    }
     if (!configured_) {
         result_.status = FrameStatus::NotConfigured;
         return result_;

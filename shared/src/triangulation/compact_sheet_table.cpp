@@ -1,28 +1,15 @@
 #include "slv/triangulation/compact_sheet_table.hpp"
 
+#include <span>
+
+#include "slv/checksum/crc32.hpp"
+#include "slv/image/image_view.hpp"
+
 namespace slv::triangulation {
 namespace {
 
-// CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320), bitwise: the table is checked once at
-// start-up, so no lookup table is spent on it.
-std::uint32_t crc32_update(std::uint32_t crc, std::uint8_t byte) {
-    crc ^= byte;
-    for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
-    return crc;
-}
-
-std::uint32_t crc32_word(std::uint32_t crc, std::int32_t value) {
-    const auto u = static_cast<std::uint32_t>(value);
-    for (int k = 0; k < 4; ++k) crc = crc32_update(crc, static_cast<std::uint8_t>(u >> (8 * k)));
-    return crc;
-}
-
-bool shape_ok(const CompactSheetTable& table) {
-    const int count = int{table.nodes_u} * int{table.nodes_v};
-    return table.step_u_log2 >= 1 && table.step_u_log2 <= 6 && table.step_v_log2 >= 1 && table.step_v_log2 <= 6 &&
-           table.nodes_u >= 2 && table.nodes_v >= 2 &&
-           count <= kMaxCompactNodes && table.laser <= 1;
-}
+// Bytes 0..23 of the stored header: everything but the checksum, which covers them.
+constexpr unsigned kCheckedHeaderBytes = kCompactTableHeaderBytes - 4;
 
 // Rounded division of a signed 64-bit value by 2^shift (ties away from zero).
 std::int64_t shift_round(std::int64_t value, int shift) {
@@ -41,92 +28,187 @@ void put32(std::uint8_t* b, std::uint32_t v) {
     put16(b + 2, v >> 16);
 }
 
-}  // namespace
+// 32 bits: at most 65535 * 65535 < 2^32, so the product of any two stored counts is exact.
+std::uint32_t node_count(const CompactSheetTable& table) { return std::uint32_t{table.nodes_u} * std::uint32_t{table.nodes_v}; }
 
-CompactTableProblem load_table(const std::uint8_t* bytes, unsigned size, CompactSheetTable& out) {
-    if (size < kCompactTableHeaderBytes) return CompactTableProblem::BadSize;
-    out.magic = get32(bytes);
-    out.version = static_cast<std::uint16_t>(get16(bytes + 4));
-    if (out.magic != kCompactTableMagic) return CompactTableProblem::BadMagic;
-    if (out.version != kCompactTableVersion) return CompactTableProblem::BadVersion;
-    out.laser = bytes[6];
-    out.step_u_log2 = bytes[7];
-    out.step_v_log2 = bytes[8];
-    out.reserved8 = bytes[9];
-    out.nodes_u = static_cast<std::uint16_t>(get16(bytes + 10));
-    out.nodes_v = static_cast<std::uint16_t>(get16(bytes + 12));
-    out.first_row = static_cast<std::uint16_t>(get16(bytes + 14));
-    out.image_width = static_cast<std::uint16_t>(get16(bytes + 16));
-    out.image_height = static_cast<std::uint16_t>(get16(bytes + 18));
-    out.reserved = static_cast<std::uint16_t>(get16(bytes + 20));
-    out.checksum = get32(bytes + 22);
-    if (!shape_ok(out)) return CompactTableProblem::BadShape;
-    const unsigned count = unsigned{out.nodes_u} * unsigned{out.nodes_v};
-    if (size != kCompactTableHeaderBytes + count * kCompactNodeBytes) return CompactTableProblem::BadSize;
-    for (unsigned k = 0; k < count; ++k) {
-        const std::uint8_t* node = bytes + kCompactTableHeaderBytes + k * kCompactNodeBytes;
-        out.nodes[k].s_q30 = static_cast<std::int32_t>(get32(node));
-        out.nodes[k].t_q30 = static_cast<std::int32_t>(get32(node + 4));
-        out.nodes[k].w_q36 = static_cast<std::int32_t>(get32(node + 8));
-    }
-    return check_table(out);
+// 64 bits: header plus up to 2^32 nodes of 12 bytes.
+std::uint64_t stored_size(const CompactSheetTable& table) {
+    return kCompactTableHeaderBytes + std::uint64_t{node_count(table)} * kCompactNodeBytes;
 }
 
-unsigned store_table(const CompactSheetTable& table, std::uint8_t* bytes, unsigned capacity) {
-    if (!shape_ok(table)) return 0;
-    const unsigned count = unsigned{table.nodes_u} * unsigned{table.nodes_v};
-    const unsigned size = kCompactTableHeaderBytes + count * kCompactNodeBytes;
-    if (size > capacity) return 0;
+void write_header(const CompactSheetTable& table, std::uint8_t* bytes) {
     put32(bytes, table.magic);
     put16(bytes + 4, table.version);
     bytes[6] = table.laser;
     bytes[7] = table.step_u_log2;
     bytes[8] = table.step_v_log2;
-    bytes[9] = table.reserved8;
-    put16(bytes + 10, table.nodes_u);
-    put16(bytes + 12, table.nodes_v);
-    put16(bytes + 14, table.first_row);
-    put16(bytes + 16, table.image_width);
-    put16(bytes + 18, table.image_height);
-    put16(bytes + 20, table.reserved);
-    put32(bytes + 22, table.checksum);
-    for (unsigned k = 0; k < count; ++k) {
-        std::uint8_t* node = bytes + kCompactTableHeaderBytes + k * kCompactNodeBytes;
-        put32(node, static_cast<std::uint32_t>(table.nodes[k].s_q30));
-        put32(node + 4, static_cast<std::uint32_t>(table.nodes[k].t_q30));
-        put32(node + 8, static_cast<std::uint32_t>(table.nodes[k].w_q36));
+    bytes[9] = table.st_fraction_bits;
+    bytes[10] = table.w_fraction_bits;
+    bytes[11] = table.reserved8;
+    put16(bytes + 12, table.nodes_u);
+    put16(bytes + 14, table.nodes_v);
+    put16(bytes + 16, table.first_row);
+    put16(bytes + 18, table.image_width);
+    put16(bytes + 20, table.image_height);
+    put16(bytes + 22, table.reserved);
+    put32(bytes + 24, table.checksum);
+}
+
+void read_header(const std::uint8_t* bytes, CompactSheetTable& table) {
+    table.magic = get32(bytes);
+    table.version = static_cast<std::uint16_t>(get16(bytes + 4));
+    table.laser = bytes[6];
+    table.step_u_log2 = bytes[7];
+    table.step_v_log2 = bytes[8];
+    table.st_fraction_bits = bytes[9];
+    table.w_fraction_bits = bytes[10];
+    table.reserved8 = bytes[11];
+    table.nodes_u = static_cast<std::uint16_t>(get16(bytes + 12));
+    table.nodes_v = static_cast<std::uint16_t>(get16(bytes + 14));
+    table.first_row = static_cast<std::uint16_t>(get16(bytes + 16));
+    table.image_width = static_cast<std::uint16_t>(get16(bytes + 18));
+    table.image_height = static_cast<std::uint16_t>(get16(bytes + 20));
+    table.reserved = static_cast<std::uint16_t>(get16(bytes + 22));
+    table.checksum = get32(bytes + 24);
+}
+
+// A refused table: no cells, no magic, so neither a lookup nor check_table can take it for one.
+void clear_header(CompactSheetTable& table) {
+    table.magic = 0;
+    table.version = 0;
+    table.laser = 0;
+    table.step_u_log2 = 0;
+    table.step_v_log2 = 0;
+    table.st_fraction_bits = 0;
+    table.w_fraction_bits = 0;
+    table.reserved8 = 0;
+    table.nodes_u = 0;
+    table.nodes_v = 0;
+    table.first_row = 0;
+    table.image_width = 0;
+    table.image_height = 0;
+    table.reserved = 0;
+    table.checksum = 0;
+}
+
+void write_node(const CompactNode& node, std::uint8_t* bytes) {
+    put32(bytes, static_cast<std::uint32_t>(node.s_q30));
+    put32(bytes + 4, static_cast<std::uint32_t>(node.t_q30));
+    put32(bytes + 8, static_cast<std::uint32_t>(node.w_q36));
+}
+
+CompactTableProblem refuse(CompactTableProblem problem, CompactSheetTable& out) {
+    clear_header(out);
+    return problem;
+}
+
+}  // namespace
+
+CompactTableProblem check_header(const CompactSheetTable& table) {
+    if (table.magic != kCompactTableMagic) return CompactTableProblem::BadMagic;
+    if (table.version != kCompactTableVersion) return CompactTableProblem::BadVersion;
+    if (table.reserved8 != 0 || table.reserved != 0) return CompactTableProblem::BadReserved;
+    if (table.laser > 1) return CompactTableProblem::BadLaser;
+    if (table.st_fraction_bits != kCompactStFractionBits || table.w_fraction_bits != kCompactWFractionBits) {
+        return CompactTableProblem::BadFixedPoint;
     }
-    return size;
+    if (table.image_width == 0 || table.image_width > image::kMaxWidth || table.image_height == 0 ||
+        table.image_height > image::kMaxHeight) {
+        return CompactTableProblem::BadImageSize;
+    }
+    if (table.step_u_log2 < 1 || table.step_u_log2 > 6 || table.step_v_log2 < 1 || table.step_v_log2 > 6) {
+        return CompactTableProblem::BadStep;
+    }
+    if (table.nodes_u < 2 || table.nodes_v < 2 || node_count(table) > kMaxCompactNodes) return CompactTableProblem::BadNodeCount;
+    // From here every value is small (image <= 1280 x 1024, steps <= 64, nodes <= 2665): no overflow.
+    const std::uint32_t step_u = 1u << table.step_u_log2, step_v = 1u << table.step_v_log2;
+    if (table.nodes_u != (std::uint32_t{table.image_width} - 1u + step_u - 1u) / step_u + 1u) return CompactTableProblem::BadColumns;
+    const std::uint32_t last_row = std::uint32_t{table.first_row} + (std::uint32_t{table.nodes_v} - 1u) * step_v;
+    if (table.first_row % step_v != 0 || table.first_row >= table.image_height ||
+        last_row >= std::uint32_t{table.image_height} - 1u + step_v) {
+        return CompactTableProblem::BadRows;
+    }
+    return CompactTableProblem::None;
+}
+
+CompactTableProblem load_table(const std::uint8_t* bytes, std::size_t size, CompactSheetTable& out) {
+    if (bytes == nullptr || size < kCompactTableHeaderBytes) return refuse(CompactTableProblem::HeaderTruncated, out);
+    read_header(bytes, out);
+    const CompactTableProblem header = check_header(out);
+    if (header != CompactTableProblem::None) return refuse(header, out);
+    if (std::uint64_t{size} != stored_size(out)) return refuse(CompactTableProblem::BadSize, out);
+    // The checksum is checked on the stored bytes, before a node is copied.
+    checksum::Crc32 crc;
+    crc.update(std::span(bytes, kCheckedHeaderBytes));
+    crc.update(std::span(bytes + kCompactTableHeaderBytes, size - kCompactTableHeaderBytes));
+    if (crc.value() != out.checksum) return refuse(CompactTableProblem::BadChecksum, out);
+    const std::uint32_t count = node_count(out);
+    for (std::uint32_t k = 0; k < count; ++k) {
+        const std::uint8_t* node = bytes + kCompactTableHeaderBytes + k * kCompactNodeBytes;
+        out.nodes[k].s_q30 = static_cast<std::int32_t>(get32(node));
+        out.nodes[k].t_q30 = static_cast<std::int32_t>(get32(node + 4));
+        out.nodes[k].w_q36 = static_cast<std::int32_t>(get32(node + 8));
+    }
+    return CompactTableProblem::None;
+}
+
+std::size_t store_table(const CompactSheetTable& table, std::uint8_t* bytes, std::size_t capacity) {
+    if (check_header(table) != CompactTableProblem::None) return 0;
+    const std::uint64_t size = stored_size(table);
+    if (bytes == nullptr || size > capacity) return 0;
+    write_header(table, bytes);
+    const std::uint32_t count = node_count(table);
+    for (std::uint32_t k = 0; k < count; ++k) write_node(table.nodes[k], bytes + kCompactTableHeaderBytes + k * kCompactNodeBytes);
+    return static_cast<std::size_t>(size);
 }
 
 std::uint32_t table_checksum(const CompactSheetTable& table) {
-    if (!shape_ok(table)) return 0;
-    std::uint32_t crc = 0xFFFFFFFFu;
-    const int count = int{table.nodes_u} * int{table.nodes_v};
-    for (int k = 0; k < count; ++k) {
-        crc = crc32_word(crc, table.nodes[k].s_q30);
-        crc = crc32_word(crc, table.nodes[k].t_q30);
-        crc = crc32_word(crc, table.nodes[k].w_q36);
+    if (check_header(table) != CompactTableProblem::None) return 0;
+    std::uint8_t header[kCompactTableHeaderBytes];
+    write_header(table, header);
+    checksum::Crc32 crc;
+    crc.update(std::span(header, kCheckedHeaderBytes));
+    const std::uint32_t count = node_count(table);
+    for (std::uint32_t k = 0; k < count; ++k) {
+        std::uint8_t node[kCompactNodeBytes];
+        write_node(table.nodes[k], node);
+        crc.update(node);
     }
-    return crc ^ 0xFFFFFFFFu;
+    return crc.value();
 }
 
 CompactTableProblem check_table(const CompactSheetTable& table) {
-    if (table.magic != kCompactTableMagic) return CompactTableProblem::BadMagic;
-    if (table.version != kCompactTableVersion) return CompactTableProblem::BadVersion;
-    if (!shape_ok(table)) return CompactTableProblem::BadShape;
+    const CompactTableProblem header = check_header(table);
+    if (header != CompactTableProblem::None) return header;
     if (table_checksum(table) != table.checksum) return CompactTableProblem::BadChecksum;
     return CompactTableProblem::None;
 }
 
+bool has_cells(const CompactSheetTable& table) { return table.nodes_u >= 2 && table.nodes_v >= 2; }
+
 const char* describe(CompactTableProblem problem) {
     switch (problem) {
         case CompactTableProblem::None: return "table is valid";
-        case CompactTableProblem::BadMagic: return "not a compact sheet table (magic)";
-        case CompactTableProblem::BadVersion: return "compact sheet table of another version";
-        case CompactTableProblem::BadShape: return "compact sheet table with an impossible grid";
-        case CompactTableProblem::BadChecksum: return "compact sheet table damaged (checksum)";
-        case CompactTableProblem::BadSize: return "compact sheet table of the wrong size (truncated?)";
+        case CompactTableProblem::HeaderTruncated:
+            return "compact sheet table shorter than its 28-byte header (truncated?): store or upload it again";
+        case CompactTableProblem::BadMagic: return "not a compact sheet table (magic is not \"SVLT\")";
+        case CompactTableProblem::BadVersion:
+            return "compact sheet table of another format version (this build reads version 2): rebuild it from the calibration";
+        case CompactTableProblem::BadReserved: return "compact sheet table with a reserved header field not 0: damaged or another format";
+        case CompactTableProblem::BadLaser: return "compact sheet table's laser is not 0 (laser 1) or 1 (laser 2)";
+        case CompactTableProblem::BadFixedPoint:
+            return "compact sheet table's st_fraction_bits / w_fraction_bits are not 30 / 36 (s, t Q1.30, w Q-5.36)";
+        case CompactTableProblem::BadImageSize: return "compact sheet table's image_width or image_height is 0 or beyond 1280 x 1024";
+        case CompactTableProblem::BadStep: return "compact sheet table's step_u_log2 or step_v_log2 is outside 1..6";
+        case CompactTableProblem::BadNodeCount:
+            return "compact sheet table's nodes_u or nodes_v is below 2, or nodes_u x nodes_v exceeds the device's 2665";
+        case CompactTableProblem::BadColumns: return "compact sheet table's nodes_u does not span image_width at its column step";
+        case CompactTableProblem::BadRows:
+            return "compact sheet table's first_row is not on its row step or not in the image, or its node rows run past the image";
+        case CompactTableProblem::BadSize:
+            return "compact sheet table of the wrong size: not its header plus nodes_u x nodes_v nodes of 12 bytes (truncated?)";
+        case CompactTableProblem::BadChecksum:
+            return "compact sheet table damaged: its checksum (CRC-32 of header and nodes) does not match";
     }
     return "unknown table problem";
 }
@@ -154,6 +236,7 @@ struct CellWeights {
 };
 
 CompactLookupStatus find_cell(const CompactSheetTable& table, std::int32_t u_q8, std::int32_t v_q8, CellWeights& cell) {
+    if (!has_cells(table)) return CompactLookupStatus::OutsideTable;   // never loaded, or refused and cleared
     const int su = table.step_u_log2 + 8, sv = table.step_v_log2 + 8;  // cell size, Q8 log2
     const std::int32_t v_rel = v_q8 - (std::int32_t{table.first_row} << 8);
     if (u_q8 < 0 || v_rel < 0 || u_q8 > (std::int32_t{table.image_width} - 1) * 256 ||

@@ -24,7 +24,9 @@ namespace slv::stripe {
 class StripeExtractor {
 public:
     // Takes the settings and the sheet geometry (the caller keeps the tables alive) if they are
-    // valid together; otherwise keeps the previous ones (or none). Forgets the previous frames.
+    // valid together. Refused settings keep the previous ones (or none); a refused geometry leaves
+    // the extractor unconfigured (its tables may be the previous ones, reloaded in place and
+    // damaged). Forgets the previous frames. After reloading a table, configure again.
     SettingsCheck configure(const ExtractionSettings& settings, const SheetGeometry& geometry);
 
     // The camera-to-seabed depth along the optical axis from outside (the DVL's altitude through
@@ -33,7 +35,8 @@ public:
 
     // Extracts both stripes of a frame of the configured size. The result stays valid until the
     // next call. Without an outside hint, the last attributed frame's seabed (within
-    // hint_max_age_frames) is the hint.
+    // hint_max_age_frames) is the hint. NotConfigured (nothing extracted) also once a table in use
+    // has been cleared by a refused load_table.
     const FrameResult& extract(const image::ImageView& frame);
 
     [[nodiscard]] const FrameResult& result() const { return result_; }

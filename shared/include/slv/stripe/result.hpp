@@ -26,7 +26,7 @@ enum class StripeStatus : std::uint8_t {
 };
 
 enum class FrameStatus : std::uint8_t {
-    NotConfigured,     // configure() has not accepted settings
+    NotConfigured,     // configure() has not accepted settings and sheet tables, or a table was since refused
     FrameMismatch,     // the frame is not the configured size, or has no pixels
     NoStripe,          // neither laser's stripe found
     OneStripe,         // only one stripe found

@@ -18,6 +18,7 @@
 // 2^(step + 8) <= 2^14, so |sum| < 2^31 * 2^28 = 2^59 fits int64. z = 2^52 / w needs w >= 2^52 / 2^31 = 2^21
 // (z < 32768 mm) and features' |c| < 8192 mm is checked by the caller (kMaxAbsCoordinateQ16);
 // x = s z: |s| * z < 2^31 * 2^31 = 2^62 fits int64.
+#include <cstddef>
 #include <cstdint>
 
 #include "slv/features/pipe_pose.hpp"
@@ -25,8 +26,11 @@
 namespace slv::triangulation {
 
 inline constexpr std::uint32_t kCompactTableMagic = 0x544C5653u;  // "SVLT" little-endian
-inline constexpr std::uint16_t kCompactTableVersion = 1;
+// 2: the header states the fixed-point formats and the CRC covers the header too (1: nodes only).
+inline constexpr std::uint16_t kCompactTableVersion = 2;
 inline constexpr int kMaxCompactNodes = 2665;  // per laser (41 x 65: 32 x 16 px cells over all 1024 rows)
+inline constexpr std::uint8_t kCompactStFractionBits = 30;  // s, t: Q1.30
+inline constexpr std::uint8_t kCompactWFractionBits = 36;   // w
 
 struct CompactNode {
     std::int32_t s_q30;
@@ -40,6 +44,8 @@ struct CompactSheetTable {
     std::uint8_t laser = 0;          // 0: laser 1, 1: laser 2
     std::uint8_t step_u_log2 = 5;    // node spacing along u: 2^step_u_log2 px
     std::uint8_t step_v_log2 = 4;    // node spacing along v
+    std::uint8_t st_fraction_bits = kCompactStFractionBits;  // stated, so that another format is refused
+    std::uint8_t w_fraction_bits = kCompactWFractionBits;
     std::uint8_t reserved8 = 0;
     std::uint16_t nodes_u = 0;
     std::uint16_t nodes_v = 0;
@@ -47,41 +53,60 @@ struct CompactSheetTable {
     std::uint16_t image_width = 0;
     std::uint16_t image_height = 0;
     std::uint16_t reserved = 0;
-    std::uint32_t checksum = 0;    // CRC-32 (IEEE) of the nodes in use, little-endian bytes
+    std::uint32_t checksum = 0;                // CRC-32 (IEEE) of the stored header before it, then of the nodes in use
     CompactNode nodes[kMaxCompactNodes] = {};  // row major: nodes[j * nodes_u + i]
 };
 
 enum class CompactLookupStatus : std::uint8_t {
     Ok,
-    OutsideTable,  // the pixel lies outside the tabulated rows or the image
+    OutsideTable,  // the pixel lies outside the tabulated rows or the image (or the table has no cells)
     Hole,          // a corner node of its cell has no point (sheet not seen there, or out of range)
     OutOfRange,    // the point is beyond what Point3Q16 holds for eq. 5 (|c| >= 8192 mm)
 };
 
+// Why a table is refused, in the order they are checked; describe() names the field.
 enum class CompactTableProblem : std::uint8_t {
     None,
+    HeaderTruncated,  // fewer bytes than the header
     BadMagic,
-    BadVersion,
-    BadShape,     // nodes_u * nodes_v > kMaxCompactNodes, a step out of 1..6, or too few nodes
-    BadChecksum,  // the nodes were damaged in storage or in transit
-    BadSize,      // the stored bytes are not header + nodes_u * nodes_v nodes (truncated?)
+    BadVersion,     // another format version than kCompactTableVersion
+    BadReserved,    // a reserved header field is not 0
+    BadLaser,       // laser not 0 or 1
+    BadFixedPoint,  // st_fraction_bits / w_fraction_bits not 30 / 36
+    BadImageSize,   // image_width or image_height 0 or beyond image::kMaxWidth x kMaxHeight
+    BadStep,        // step_u_log2 or step_v_log2 out of 1..6
+    BadNodeCount,   // nodes_u or nodes_v below 2, or nodes_u * nodes_v > kMaxCompactNodes
+    BadColumns,     // nodes_u is not the node columns 0, step, ... to the first at or past the last image column
+    BadRows,        // first_row off the row step or past the image, or node rows a step or more past its last row
+    BadSize,        // the stored bytes are not header + nodes_u * nodes_v nodes (truncated? padded?)
+    BadChecksum,    // the header or the nodes were damaged in storage or in transit
 };
 
-// The stored form: a 26-byte little-endian header (magic u32, version u16, laser u8,
-// step_u_log2 u8, step_v_log2 u8, reserved u8, nodes_u u16, nodes_v u16, first_row u16,
-// image_width u16, image_height u16, reserved u16, checksum u32), then nodes_u * nodes_v nodes of
-// (s_q30, t_q30, w_q36) as little-endian int32.
-inline constexpr unsigned kCompactTableHeaderBytes = 26;
+// The stored form: a 28-byte little-endian header (magic u32, version u16, laser u8,
+// step_u_log2 u8, step_v_log2 u8, st_fraction_bits u8, w_fraction_bits u8, reserved u8,
+// nodes_u u16, nodes_v u16, first_row u16, image_width u16, image_height u16, reserved u16,
+// checksum u32), then nodes_u * nodes_v nodes of (s_q30, t_q30, w_q36) as little-endian int32.
+// The checksum is the CRC-32 of the header's first 24 bytes followed by the nodes' bytes.
+inline constexpr unsigned kCompactTableHeaderBytes = 28;
 inline constexpr unsigned kCompactNodeBytes = 12;
 
-// Reads a stored table into `out` and checks it; `out` is meaningful only on None.
-[[nodiscard]] CompactTableProblem load_table(const std::uint8_t* bytes, unsigned size, CompactSheetTable& out);
-// Writes the stored form into `bytes` (capacity `capacity`); returns the size, 0 if it does not fit.
-[[nodiscard]] unsigned store_table(const CompactSheetTable& table, std::uint8_t* bytes, unsigned capacity);
+// Reads a stored table from any bytes (`size` of them at `bytes`) into `out`, checking the header's
+// every field, the size and the checksum before a node is copied. On a refusal `out` is cleared
+// (no cells: every lookup is OutsideTable, has_cells() is false), never left half loaded.
+[[nodiscard]] CompactTableProblem load_table(const std::uint8_t* bytes, std::size_t size, CompactSheetTable& out);
+// Writes the stored form into `bytes` (capacity `capacity`); returns the size, 0 if the header is
+// refused or the table does not fit.
+[[nodiscard]] std::size_t store_table(const CompactSheetTable& table, std::uint8_t* bytes, std::size_t capacity);
 
-// Checks a table as read from storage before it is used.
+// Checks a table in memory before it is used: header and checksum, as load_table.
 [[nodiscard]] CompactTableProblem check_table(const CompactSheetTable& table);
+// The header's checks alone (no checksum).
+[[nodiscard]] CompactTableProblem check_header(const CompactSheetTable& table);
+// The checksum the table's header and nodes should carry; 0 if its header is refused.
 [[nodiscard]] std::uint32_t table_checksum(const CompactSheetTable& table);
+// Whether the table has any cell: false for a table never loaded (all zero) or cleared by a
+// refused load_table. No checksum, so cheap enough for every frame.
+[[nodiscard]] bool has_cells(const CompactSheetTable& table);
 [[nodiscard]] const char* describe(CompactTableProblem problem);
 [[nodiscard]] const char* describe(CompactLookupStatus status);
 
