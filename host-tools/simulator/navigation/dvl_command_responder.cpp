@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 
+#include "slv/io/json_input.hpp"
 #include "slv/navigation/dvl/crc8.hpp"
 
 namespace slv::sim {
@@ -83,8 +84,13 @@ std::string applyConfig(const Json& parameters, DvlConfig& config)
 std::string DvlCommandResponder::respondToJson(std::string_view line)
 {
     const DvlJsonFormat format = dvl_.params().format;
-    const Json request = Json::parse(line.begin(), line.end(), nullptr, false);
-    if (request.is_discarded() || !request.is_object() || !request.contains("command") ||
+    Json request;
+    try {
+        request = io::parse_ordered_json(line, "DVL command");
+    } catch (const io::JsonInputError&) {
+        return dumpLikeDvl(response("", format, "malformed request"));
+    }
+    if (!request.is_object() || !request.contains("command") ||
         !request["command"].is_string()) {
         return dumpLikeDvl(response("", format, "malformed request"));
     }

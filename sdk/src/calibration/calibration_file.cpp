@@ -1,5 +1,6 @@
 #include "slv/calibration/calibration_file.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
@@ -10,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "slv/io/json_input.hpp"
+#include "slv/io/stream_error.hpp"
 #include "slv/optics/refraction.hpp"
 
 namespace slv::calibration {
@@ -448,13 +451,11 @@ SensorCalibration parse_calibration(const json& document) {
 }
 
 SensorCalibration read_calibration(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error("sensor calibration: cannot open " + path.string());
     json doc;
     try {
-        doc = json::parse(in);
-    } catch (const json::parse_error& e) {
-        throw std::runtime_error("sensor calibration: " + path.string() + " is not valid JSON: " + e.what());
+        doc = io::read_json_file(path);
+    } catch (const io::JsonInputError& e) {
+        throw std::runtime_error(std::string("sensor calibration: ") + e.what());
     }
     // A reference frame's document carries its sensor under "sensor".
     const bool is_frame_document = doc.is_object() && doc.contains("sensor") &&
@@ -470,10 +471,20 @@ json calibration_to_json(const SensorCalibration& cal) { return json::parse(orde
 
 void write_calibration(const std::filesystem::path& path, const SensorCalibration& cal) {
     if (const auto p = validate(cal)) throw std::runtime_error(p->message() + " (not written)");
+    errno = 0;
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("sensor calibration: cannot write " + path.string());
+    if (!out) {
+        const int error = errno;
+        throw std::runtime_error("sensor calibration: cannot write " + path.string() + ": " +
+                                 io::stream_failure_reason(out, error));
+    }
     out << ordered_document(cal).dump(2) << '\n';
-    if (!out) throw std::runtime_error("sensor calibration: writing " + path.string() + " failed");
+    out.close();
+    if (!out) {
+        const int error = errno;
+        throw std::runtime_error("sensor calibration: writing " + path.string() + " failed: " +
+                                 io::stream_failure_reason(out, error));
+    }
 }
 
 bool same_calibration(const SensorCalibration& a, const SensorCalibration& b) {

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "line_text.hpp"
+#include "slv/io/json_input.hpp"
 
 namespace slv::navigation::dvl {
 
@@ -81,11 +82,23 @@ std::string string_field(const Json& object, const char* key) {
     return value.get<std::string>();
 }
 
-// Seconds or milliseconds as sent -> microseconds, refusing what int64 microseconds cannot hold.
+// Seconds or milliseconds as sent -> microseconds, refusing what is beyond +-2^53 us.
 std::int64_t to_microseconds(double value, double us_per_unit, const char* what) {
     const double us = value * us_per_unit;
-    if (!(std::fabs(us) < 9.0e18)) fail(RejectKind::BadValue, std::string("\"") + what + "\" is out of range");
+    if (!(std::fabs(us) <= static_cast<double>(detail::kMaxDeviceTimeUs))) {
+        fail(RejectKind::BadValue, std::string("\"") + what + "\" is out of range (at most 2^53 us)");
+    }
     return std::llround(us);
+}
+
+// A device time in microseconds since 1970: 0..2^53.
+std::int64_t device_time_field(const Json& object, const char* key) {
+    const std::int64_t us = integer_field(object, key);
+    if (us < 0 || us > detail::kMaxDeviceTimeUs) {
+        fail(RejectKind::BadValue, std::string("\"") + key + "\" is " + std::to_string(us) +
+                                       ": out of range (microseconds since 1970, 0..2^53)");
+    }
+    return us;
 }
 
 ReportFormat report_format(const Json& object) {
@@ -160,8 +173,8 @@ VelocityReport velocity_report(const Json& object, std::int64_t receive_time_us)
     } else if (object.contains("tracking_mode")) {
         report.tracking_mode = string_field(object, "tracking_mode");
     }
-    report.time_of_validity_us = integer_field(object, "time_of_validity");
-    report.time_of_transmission_us = integer_field(object, "time_of_transmission");
+    report.time_of_validity_us = device_time_field(object, "time_of_validity");
+    report.time_of_transmission_us = device_time_field(object, "time_of_transmission");
     return report;
 }
 
@@ -207,8 +220,8 @@ JsonLineResult parse_json_line(std::string_view line, std::int64_t receive_time_
     }
     Json object;
     try {
-        object = Json::parse(text.begin(), text.end());
-    } catch (const Json::exception& error) {
+        object = io::parse_json(text, "line");
+    } catch (const io::JsonInputError& error) {
         return rejection(receive_time_us, RejectKind::NotJson, std::string("not JSON: ") + error.what());
     }
     if (!object.is_object()) {
