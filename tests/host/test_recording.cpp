@@ -6,9 +6,13 @@
 #include <algorithm>
 #include <cstdint>
 #include <fstream>
+#include <limits>
+#include <span>
+#include <utility>
 #include <string>
 #include <vector>
 
+#include "slv/calibration/calibration_file.hpp"
 #include "slv/recording/crc32.hpp"
 #include "slv/recording/recording_reader.hpp"
 #include "slv/recording/recording_writer.hpp"
@@ -379,4 +383,176 @@ TEST_CASE("A damaged full-size frame is lost alone, the records after it are rea
     CHECK(result.damage[0].offset == kFileHeaderSize + record_size);
     CHECK(result.damage[0].bytes_skipped == record_size);
     CHECK_FALSE(result.complete);
+}
+
+// ---- hostile input (issue 9) -----------------------------------------------------------------
+
+namespace {
+
+// A recording of `good` DVL lines with, before every one of the first `bad` of them, a plausible
+// header (valid header CRC) claiming a payload that runs to the end of the file, its CRC wrong.
+struct HostileFile {
+    Bytes bytes;
+    std::vector<std::string> lines;  // the good records' payloads, in order
+};
+
+HostileFile many_plausible_bad_headers(std::size_t good, std::size_t bad) {
+    HostileFile file;
+    std::vector<std::uint8_t> header(kFileMagic.begin(), kFileMagic.end());
+    put_u16(header, kFormatVersion);
+    put_u16(header, static_cast<std::uint16_t>(FileKind::Recording));
+    put_u32(header, crc32(header));
+    file.bytes = header;
+    std::vector<std::size_t> bad_at;
+    for (std::size_t i = 0; i < good; ++i) {
+        if (i < bad) {
+            bad_at.push_back(file.bytes.size());
+            file.bytes.resize(file.bytes.size() + kRecordHeaderSize);  // filled in below
+        }
+        const std::string line = "wrz," + std::to_string(i) + ",0.1,0.2,y,1.3,0.004,1e-07;0;1.4;0;1.2;0;0.2;0;1e+09,7,8,9\r\n" +
+                                 std::string(1000, 'x');  // a longer payload makes re-reading visible
+        file.lines.push_back(line);
+        const auto record_header = encode_record_header({static_cast<std::uint16_t>(RecordType::DvlLine), 0,
+                                                         static_cast<std::uint32_t>(line.size()), t0 + std::int64_t(i)});
+        Crc32 crc;
+        crc.update(record_header);
+        crc.update({reinterpret_cast<const std::uint8_t*>(line.data()), line.size()});
+        file.bytes.insert(file.bytes.end(), record_header.begin(), record_header.end());
+        file.bytes.insert(file.bytes.end(), line.begin(), line.end());
+        put_u32(file.bytes, crc.value());
+    }
+    for (const std::size_t at : bad_at) {
+        const auto length = static_cast<std::uint32_t>(file.bytes.size() - at - kRecordHeaderSize - kRecordTrailerSize);
+        const auto plausible = encode_record_header({static_cast<std::uint16_t>(RecordType::Frame), 0, length, t0});
+        std::copy(plausible.begin(), plausible.end(), file.bytes.begin() + static_cast<std::ptrdiff_t>(at));
+    }
+    return file;
+}
+
+}  // namespace
+
+TEST_CASE("Resynchronisation stays linear: 1,000 plausible bad headers cost a few reads of the file",
+          "[recording][robustness]") {
+    const HostileFile file = many_plausible_bad_headers(3000, 1000);
+    RecordingReader reader(std::span<const std::uint8_t>(file.bytes), "hostile.slvrec");
+    std::vector<std::string> delivered;
+    while (auto record = reader.next()) delivered.push_back(decode_dvl_line(*record).line);
+    CHECK(delivered == file.lines);
+    REQUIRE(reader.damage().size() == 1000);
+    for (const Damage& d : reader.damage()) {
+        CHECK(d.kind == DamageKind::PayloadCrcMismatch);
+        CHECK(d.bytes_skipped == kRecordHeaderSize);
+    }
+    // Re-reading each bad header's claimed payload (the old way) costs ~500 times the file.
+    INFO("bytes read " << reader.bytes_read() << " for a file of " << file.bytes.size());
+    CHECK(reader.bytes_read() <= 4 * file.bytes.size());
+}
+
+TEST_CASE("An intact recording is read exactly once", "[recording][robustness]") {
+    const HostileFile file = many_plausible_bad_headers(200, 0);
+    RecordingReader reader(std::span<const std::uint8_t>(file.bytes), "clean.slvrec");
+    std::size_t records = 0;
+    while (reader.next()) ++records;
+    CHECK(records == 200);
+    CHECK(reader.damage().empty());
+    CHECK(reader.bytes_read() == file.bytes.size());
+}
+
+TEST_CASE("Checking candidate records by register checkpoints agrees with the direct CRC", "[recording][robustness]") {
+    const Bytes bytes = pixels(5000, 7);
+    for (const auto& [begin, end] : std::vector<std::pair<std::size_t, std::size_t>>{{0, 0}, {0, 5000}, {17, 18},
+                                                                                      {129, 4097}, {3000, 4999}}) {
+        const std::uint32_t at_begin = crc32_register_update(0, std::span<const std::uint8_t>(bytes).first(begin));
+        const std::uint32_t at_end = crc32_register_update(0, std::span<const std::uint8_t>(bytes).first(end));
+        CHECK(crc32_between(at_begin, at_end, end - begin) ==
+              crc32(std::span<const std::uint8_t>(bytes).subspan(begin, end - begin)));
+    }
+}
+
+TEST_CASE("A file of another kind is refused, not read as an empty recording", "[recording][robustness]") {
+    slv::test::TempDir dir("slv_recording");
+    slv::calibration::write_calibration(dir / "calibration.json", slv::calibration::default_calibration());
+    CHECK_THROWS_WITH(RecordingReader(dir / "calibration.json"),
+                      Catch::Contains("calibration.json") && Catch::Contains("not an SLV recording") &&
+                          Catch::Contains("no header magic"));
+
+    // A sidecar where a recording belongs (and the reverse): the file header's kind tells them apart.
+    {
+        RecordingWriter truth(dir / "run.slvgt", FileKind::GroundTruth);
+        truth.finish(t0);
+        RecordingWriter recording(dir / "run.slvrec");
+        recording.finish(t0);
+    }
+    CHECK_THROWS_WITH(RecordingReader(dir / "run.slvgt", FileKind::Recording),
+                      Catch::Contains("run.slvgt") && Catch::Contains("is a ground-truth sidecar"));
+    CHECK_THROWS_WITH(RecordingReader(dir / "run.slvrec", FileKind::GroundTruth),
+                      Catch::Contains("run.slvrec") && Catch::Contains("not a ground-truth sidecar"));
+    CHECK_NOTHROW(RecordingReader(dir / "run.slvrec", FileKind::Recording));
+
+    // A recording cut inside its file header is still a (damaged) recording.
+    Bytes cut = read_bytes(dir / "run.slvrec");
+    cut.resize(5);
+    write_bytes(dir / "cut.slvrec", cut);
+    const ReadResult result = read_all_records(dir / "cut.slvrec");
+    CHECK(result.records.empty());
+    CHECK(result.damage.size() == 1);
+}
+
+TEST_CASE("An End record with a short payload is damage, and the records around it are read", "[recording][robustness]") {
+    slv::test::TempDir dir("slv_recording");
+    const auto path = dir / "short_end.slvrec";
+    {
+        RecordingWriter writer(path);
+        writer.write_dvl_line(t0, "before\n");
+        const Bytes short_end(12, 0);
+        writer.write_record(static_cast<std::uint16_t>(RecordType::End), t0 + 1, {short_end});
+        writer.write_dvl_line(t0 + 2, "after\n");
+        writer.finish();
+    }
+    ReadResult result;
+    REQUIRE_NOTHROW(result = read_all_records(path));
+    REQUIRE(result.records.size() == 3);  // two lines, the writer's own End
+    CHECK(decode_dvl_line(result.records[0]).line == "before\n");
+    CHECK(decode_dvl_line(result.records[1]).line == "after\n");
+    CHECK(result.records[2].is(RecordType::End));
+    REQUIRE(result.damage.size() == 1);
+    CHECK(result.damage[0].kind == DamageKind::MalformedEnd);
+    CHECK(result.damage[0].bytes_skipped == kRecordHeaderSize + 12 + kRecordTrailerSize);
+    CHECK(result.end.has_value());
+    CHECK_FALSE(result.complete);
+}
+
+TEST_CASE("Metadata nested 200,000 levels deep is refused with a message, not a stack overflow",
+          "[recording][robustness]") {
+    const std::size_t depth = 200'000;
+    const std::string text = R"({"format":"slv-recording-metadata","scene":)" + std::string(depth, '[') +
+                             std::string(depth, ']') + "}";
+    Record record;
+    record.type = static_cast<std::uint16_t>(RecordType::Metadata);
+    record.offset = 16;
+    record.payload.assign(text.begin(), text.end());
+    CHECK_THROWS_WITH(decode_metadata(record), Catch::Contains("offset 16") && Catch::Contains("nested deeper than 64") &&
+                                                   Catch::Contains("scene"));
+}
+
+TEST_CASE("A frame stamped near INT64_MAX is refused before its mid-exposure is computed", "[recording][robustness]") {
+    slv::test::TempDir dir("slv_recording");
+    const auto path = dir / "late.slvrec";
+    {
+        RecordingWriter writer(path);
+        writer.write_frame(std::numeric_limits<std::int64_t>::max() - 100, 1'000'000, 0, 4, 2, pixels(8, 1));
+        writer.write_frame(t0, 1000, 1, 4, 2, pixels(8, 2));
+        writer.finish();
+    }
+    const ReadResult result = read_all_records(path);
+    REQUIRE(result.records.size() == 3);
+    CHECK_THROWS_WITH(decode_frame(result.records[0]), Catch::Contains("out of range"));
+    const FrameRecord frame = decode_frame(result.records[1]);
+    CHECK(mid_exposure_us(frame) == t0 + 500);
+}
+
+TEST_CASE("A failed write names the file and the system's reason", "[recording][robustness]") {
+    RecordingWriter writer("/dev/full");
+    CHECK_THROWS_WITH(writer.write_frame(t0, 1000, 0, 1024, 1024, pixels(1024 * 1024, 1)),
+                      Catch::Contains("/dev/full") && Catch::Contains("No space left on device"));
 }

@@ -104,7 +104,7 @@ CloudJobReport recording_to_cloud(const std::filesystem::path& path, const Cloud
         const stripe::FrameResult& result = extractor->extract(view);
         ++report.frame_statuses[stripe::describe(result.status)];
         std::optional<Eigen::Isometry3d> T_world_camera;
-        const std::int64_t pose_time = frame.exposure_start_us + (settings.pose_at_mid_exposure ? frame.exposure_duration_us / 2 : 0);
+        const std::int64_t pose_time = settings.pose_at_mid_exposure ? recording::mid_exposure_us(frame) : frame.exposure_start_us;
         if (truth) {
             T_world_camera = truth->camera_pose(frame.frame_index);
         } else if (const auto vehicle = settings.vehicle_pose(pose_time)) {

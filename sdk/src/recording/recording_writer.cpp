@@ -1,14 +1,20 @@
 #include "slv/recording/recording_writer.hpp"
 
+#include <cerrno>
 #include <stdexcept>
 
+#include "slv/io/stream_error.hpp"
 #include "slv/recording/crc32.hpp"
 
 namespace slv::recording {
 
-RecordingWriter::RecordingWriter(const std::filesystem::path& path, FileKind kind)
-    : path_(path), kind_(kind), out_(path, std::ios::binary | std::ios::trunc) {
-    if (!out_) throw std::runtime_error("recording: cannot create " + path.string());
+RecordingWriter::RecordingWriter(const std::filesystem::path& path, FileKind kind) : path_(path), kind_(kind) {
+    errno = 0;
+    out_.open(path, std::ios::binary | std::ios::trunc);
+    if (!out_) {
+        const int error = errno;
+        throw std::runtime_error("recording: cannot create " + path.string() + ": " + io::stream_failure_reason(out_, error));
+    }
     std::vector<std::uint8_t> header(kFileMagic.begin(), kFileMagic.end());
     put_u16(header, kFormatVersion);
     put_u16(header, static_cast<std::uint16_t>(kind));
@@ -25,8 +31,13 @@ RecordingWriter::~RecordingWriter() {
 }
 
 void RecordingWriter::write_bytes(std::span<const std::uint8_t> bytes) {
+    errno = 0;
     out_.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    if (!out_) throw std::runtime_error("recording: writing " + path_.string() + " failed");
+    if (!out_) {
+        const int error = errno;
+        throw std::runtime_error("recording: writing " + path_.string() + " failed at byte " + std::to_string(offset_) +
+                                 ": " + io::stream_failure_reason(out_, error));
+    }
     offset_ += bytes.size();
 }
 
@@ -105,8 +116,13 @@ void RecordingWriter::finish(std::int64_t timestamp_us) {
     const std::vector<std::uint8_t> payload = encode_end(counts_);
     write_record(static_cast<std::uint16_t>(RecordType::End), timestamp_us, {payload});
     finished_ = true;
+    errno = 0;
     out_.close();
-    if (!out_) throw std::runtime_error("recording: closing " + path_.string() + " failed");
+    if (!out_) {
+        const int error = errno;
+        throw std::runtime_error("recording: closing " + path_.string() + " failed (its last bytes may be lost): " +
+                                 io::stream_failure_reason(out_, error));
+    }
 }
 
 void RecordingWriter::finish() { finish(last_timestamp_us_); }

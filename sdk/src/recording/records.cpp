@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "slv/io/json_input.hpp"
+
 namespace slv::recording {
 namespace {
 
@@ -23,9 +25,9 @@ nlohmann::json parse_json(const Record& record, std::size_t from) {
     const auto* begin = reinterpret_cast<const char*>(record.payload.data() + from);
     const std::string_view text(begin, record.payload.size() - from);
     try {
-        return nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        malformed(record, std::string("payload is not valid JSON: ") + e.what());
+        return io::parse_json(text, "payload");
+    } catch (const io::JsonInputError& e) {
+        malformed(record, e.what());
     }
 }
 
@@ -88,6 +90,10 @@ FrameRecord decode_frame(const Record& record) {
     if (record.payload.size() < kFramePayloadHeaderSize) malformed(record, "frame payload shorter than its header");
     const std::uint8_t* p = record.payload.data();
     FrameRecord frame;
+    if (record.timestamp_us < -kMaxTimestampUs || record.timestamp_us > kMaxTimestampUs) {
+        malformed(record, "frame timestamp " + std::to_string(record.timestamp_us) +
+                              " us is out of range (at most +-2^53 us from 1970, the year 2255)");
+    }
     frame.exposure_start_us = record.timestamp_us;
     frame.frame_index = get_u32(p);
     frame.exposure_duration_us = get_u32(p + 4);
@@ -100,6 +106,11 @@ FrameRecord decode_frame(const Record& record) {
     }
     frame.pixels.assign(record.payload.begin() + static_cast<std::ptrdiff_t>(kFramePayloadHeaderSize), record.payload.end());
     return frame;
+}
+
+std::int64_t mid_exposure_us(const FrameRecord& frame) {
+    // |start| <= 2^53 and duration / 2 < 2^31: the sum cannot overflow.
+    return frame.exposure_start_us + std::int64_t{frame.exposure_duration_us / 2};
 }
 
 DvlLineRecord decode_dvl_line(const Record& record) {
@@ -139,7 +150,7 @@ RecordingMetadata decode_metadata(const Record& record) {
 
 EndSummary decode_end(const Record& record) {
     expect_type(record, RecordType::End, "End");
-    if (record.payload.size() < 40) malformed(record, "End payload shorter than 40 bytes");
+    if (record.payload.size() < kEndPayloadSize) malformed(record, "End payload shorter than 40 bytes");
     const std::uint8_t* p = record.payload.data();
     return {get_u64(p), get_u64(p + 8), get_u64(p + 16), get_u64(p + 24), get_u64(p + 32)};
 }

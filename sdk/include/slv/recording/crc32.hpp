@@ -18,4 +18,11 @@ private:
 
 [[nodiscard]] std::uint32_t crc32(std::span<const std::uint8_t> bytes);
 
+// The bare CRC register (no initial value, no final xor) run over a stream: reg(0) = 0, then
+// crc32_register_update per byte. It is linear, so the CRC-32 of any span of the stream follows
+// from the register at the span's two ends and its length, without reading the span again
+// (the recording reader checks overlapping candidate records this way in linear time).
+[[nodiscard]] std::uint32_t crc32_register_update(std::uint32_t reg, std::span<const std::uint8_t> bytes);
+[[nodiscard]] std::uint32_t crc32_between(std::uint32_t reg_at_begin, std::uint32_t reg_at_end, std::uint64_t length);
+
 }  // namespace slv::recording

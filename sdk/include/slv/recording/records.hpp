@@ -31,6 +31,11 @@ struct RecordingMetadata {
     nlohmann::json scene = nlohmann::json::object();  // free form (simulator scene, site notes)
 };
 
+// No timestamp of real data comes near it (2^53 us after 1970 is the year 2255); beyond it, sums
+// such as the mid-exposure time could overflow int64, and float64 (the cloud's time) is inexact.
+// decode_frame and the navigation readers refuse times outside +-kMaxTimestampUs.
+inline constexpr std::int64_t kMaxTimestampUs = std::int64_t{1} << 53;
+
 inline constexpr std::uint32_t kNoFrameIndex = 0xFFFFFFFFu;
 inline constexpr std::uint16_t kPixelFormatMono8 = 1;
 inline constexpr std::size_t kFramePayloadHeaderSize = 16;
@@ -43,6 +48,9 @@ struct FrameRecord {
     std::uint16_t height = 0;
     std::vector<std::uint8_t> pixels;  // row major, no padding: width * height bytes
 };
+
+// The middle of the exposure: start + duration / 2 (exact for every frame decode_frame accepts).
+[[nodiscard]] std::int64_t mid_exposure_us(const FrameRecord& frame);
 
 struct DvlLineRecord {
     std::int64_t receive_time_us = 0;
@@ -65,6 +73,8 @@ struct ImuSampleRecord {
     std::array<double, 3> specific_force_mps2{};
     std::array<double, 3> angular_rate_rps{};
 };
+
+inline constexpr std::size_t kEndPayloadSize = 40;  // five u64
 
 struct EndSummary {
     std::uint64_t record_count = 0;  // records before the End record, of every type
