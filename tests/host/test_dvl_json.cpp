@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 
 #include "slv/navigation/dvl/json_protocol.hpp"
 #include "slv/navigation/dvl/line_assembler.hpp"
+#include "slv/navigation/pose/navigation_input.hpp"
 #include "slv/recording/records.hpp"
 #include "slv/sim/navigation/dvl_a50.hpp"
 #include "slv/sim/navigation/dvl_protocol.hpp"
@@ -395,4 +397,55 @@ TEST_CASE("DVL line assembler: partial lines wait for their line end, overlong l
     CHECK(small.pending_bytes() == 1);
     CHECK(small.drop_partial() == 1);
     CHECK(small.pending_bytes() == 0);
+}
+
+TEST_CASE("DVL JSON: device times outside 0..2^53 us are refused, INT64_MIN included", "[dvl][robustness]") {
+    Json object = Json::parse(velocity_line());
+    for (const char* key : {"time_of_transmission", "time_of_validity"}) {
+        for (const std::int64_t hostile : {std::numeric_limits<std::int64_t>::min(), std::int64_t{-1},
+                                           (std::int64_t{1} << 53) + 1, std::numeric_limits<std::int64_t>::max()}) {
+            Json line = object;
+            line[key] = hostile;
+            const Rejection rejection = expect_rejection(parse_json_line(line.dump() + "\n", kT0), RejectKind::BadValue);
+            CHECK_THAT(rejection.reason, Catch::Contains(key) && Catch::Contains("out of range"));
+        }
+    }
+}
+
+TEST_CASE("DVL clock estimate: hostile times are left out and counted, never overflow", "[dvl][robustness]") {
+    slv::navigation::NavigationInput input;
+    VelocityReport hostile;
+    hostile.receive_time_us = std::numeric_limits<std::int64_t>::max();
+    hostile.time_of_transmission_us = std::numeric_limits<std::int64_t>::min();
+    input.velocities.push_back(hostile);
+    VelocityReport sane;
+    sane.receive_time_us = kT0 + 50'000;
+    sane.time_of_transmission_us = kT0;
+    input.velocities.push_back(sane);
+    DeadReckoningReport hostile_dr;
+    hostile_dr.receive_time_us = std::numeric_limits<std::int64_t>::min();
+    hostile_dr.time_us = std::numeric_limits<std::int64_t>::max();
+    input.dead_reckoning.push_back(hostile_dr);
+    const slv::navigation::DeviceClock clock = slv::navigation::estimate_device_clock(input);
+    CHECK(clock.reports == 1);
+    CHECK(clock.out_of_range == 2);
+    CHECK(clock.median_latency_us == 50'000);
+    CHECK(clock.trusted);
+    CHECK_THAT(clock.describe(), Catch::Contains("2 reports with a time beyond"));
+}
+
+TEST_CASE("DVL lines: a receive time beyond 2^53 us is a rejection, not a report", "[dvl][robustness]") {
+    slv::navigation::NavigationInput input;
+    slv::navigation::NavigationReadReport report;
+    CHECK_FALSE(slv::navigation::add_dvl_line(input, velocity_line(), std::numeric_limits<std::int64_t>::min(), &report));
+    CHECK(input.velocities.empty());
+    CHECK(report.rejected_lines == 1);
+    REQUIRE(report.first_rejections.size() == 1);
+    CHECK_THAT(report.first_rejections[0].reason, Catch::Contains("receive time"));
+}
+
+TEST_CASE("DVL JSON: a line nested deeper than 64 levels is refused as not JSON", "[dvl][robustness]") {
+    const std::string deep = std::string(5000, '[') + std::string(5000, ']') + "\n";
+    const Rejection rejection = expect_rejection(parse_json_line(deep, kT0, 1 << 20), RejectKind::NotJson);
+    CHECK_THAT(rejection.reason, Catch::Contains("nested deeper than 64"));
 }

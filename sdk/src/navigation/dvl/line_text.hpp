@@ -1,8 +1,13 @@
 #pragma once
 // Small text helpers shared by the JSON and serial parsers (not part of the public API).
+#include <cstdint>
 #include <string_view>
 
 namespace slv::navigation::dvl::detail {
+
+// Device times (us since 1970) are refused outside 0..2^53 (the year 2255): the host's sums and
+// differences of them then cannot overflow int64, and a float64 holds them exactly.
+inline constexpr std::int64_t kMaxDeviceTimeUs = std::int64_t{1} << 53;
 
 // The line without its terminator(s) ("\n", "\r\n", "\r").
 inline std::string_view without_line_end(std::string_view line) {

@@ -73,8 +73,20 @@ bool yes_no(std::string_view text, const char* what) {
 
 std::int64_t to_microseconds(double value, double us_per_unit, const char* what) {
     const double us = value * us_per_unit;
-    if (!(std::fabs(us) < 9.0e18)) fail(RejectKind::BadValue, std::string(what) + " is out of range");
+    if (!(std::fabs(us) <= static_cast<double>(detail::kMaxDeviceTimeUs))) {
+        fail(RejectKind::BadValue, std::string(what) + " is out of range (at most 2^53 us)");
+    }
     return std::llround(us);
+}
+
+// A device time in microseconds since 1970: 0..2^53.
+std::int64_t device_time(std::string_view text, const char* what) {
+    const std::int64_t us = integer(text, what);
+    if (us < 0 || us > detail::kMaxDeviceTimeUs) {
+        fail(RejectKind::BadValue, std::string(what) + " " + std::to_string(us) +
+                                       " is out of range (microseconds since 1970, 0..2^53)");
+    }
+    return us;
 }
 
 void expect_fields(const std::vector<std::string_view>& fields, std::size_t count, std::string_view code) {
@@ -101,8 +113,8 @@ VelocityReport wrz(const std::vector<std::string_view>& f, std::int64_t receive_
         report.covariance(static_cast<Eigen::Index>(i / 3), static_cast<Eigen::Index>(i % 3)) =
             number(covariance[i], "covariance value");
     }
-    report.time_of_validity_us = integer(f[7], "time_of_validity");
-    report.time_of_transmission_us = integer(f[8], "time_of_transmission");
+    report.time_of_validity_us = device_time(f[7], "time_of_validity");
+    report.time_of_transmission_us = device_time(f[8], "time_of_transmission");
     report.time_since_previous_ms = number(f[9], "time");
     report.time_since_previous_us = to_microseconds(report.time_since_previous_ms, 1e3, "time");
     report.status = small_integer(f[10], "status");

@@ -23,6 +23,9 @@ void count_rejection(const dvl::Rejection& rejection, NavigationReadReport* repo
     if (report->first_rejections.size() < kKeptRejections) report->first_rejections.push_back(rejection);
 }
 
+// Times beyond +-2^53 us (kMaxTimestampUs) are refused, so that differences cannot overflow.
+bool time_in_range(std::int64_t us) { return us >= -recording::kMaxTimestampUs && us <= recording::kMaxTimestampUs; }
+
 bool starts_serial(std::string_view line) {
     const std::size_t first = line.find_first_not_of(" \t");
     return first != std::string_view::npos && line.substr(first, 2) == "wr";
@@ -40,17 +43,26 @@ std::string DeviceClock::describe() const {
                       "DVL clock offset: host = device %+.3f s (median receive - device time %.3f s over %zu reports)",
                       static_cast<double>(offset_us) * 1e-6, static_cast<double>(median_latency_us) * 1e-6, reports);
     }
-    return text;
+    std::string out = text;
+    if (out_of_range > 0) out += "; " + std::to_string(out_of_range) + " reports with a time beyond +-2^53 us left out";
+    return out;
 }
 
 DeviceClock estimate_device_clock(const NavigationInput& input, std::int64_t max_plausible_latency_us) {
     std::vector<std::int64_t> differences;
     differences.reserve(input.velocities.size() + input.dead_reckoning.size());
-    for (const auto& v : input.velocities) {
-        if (v.time_of_transmission_us != 0) differences.push_back(v.receive_time_us - v.time_of_transmission_us);
-    }
-    for (const auto& d : input.dead_reckoning) differences.push_back(d.receive_time_us - d.time_us);
     DeviceClock clock;
+    const auto add = [&](std::int64_t receive_us, std::int64_t device_us) {
+        if (!time_in_range(receive_us) || !time_in_range(device_us)) {
+            ++clock.out_of_range;
+            return;
+        }
+        differences.push_back(receive_us - device_us);
+    };
+    for (const auto& v : input.velocities) {
+        if (v.time_of_transmission_us != 0) add(v.receive_time_us, v.time_of_transmission_us);
+    }
+    for (const auto& d : input.dead_reckoning) add(d.receive_time_us, d.time_us);
     clock.reports = differences.size();
     if (differences.empty()) return clock;
     std::vector<std::int64_t> sorted = differences;
@@ -65,7 +77,7 @@ std::string NavigationReadReport::describe() const {
     char text[400];
     std::snprintf(text, sizeof text,
                   "%zu DVL lines: %zu velocity, %zu dead-reckoning, %zu other, %zu rejected; %zu IMU samples "
-                  "(%zu out of order dropped); %zu damaged spans; recording %s",
+                  "(%zu out of order, not finite or out of range dropped); %zu damaged spans; recording %s",
                   dvl_lines, velocity_reports, dead_reckoning_reports, other_reports, rejected_lines, imu_samples,
                   imu_out_of_order, damaged_spans, complete ? "complete" : "incomplete");
     std::string out = text;
@@ -80,6 +92,12 @@ std::string NavigationReadReport::describe() const {
 bool add_dvl_line(NavigationInput& input, std::string_view line, std::int64_t receive_time_us,
                   NavigationReadReport* report) {
     if (report != nullptr) ++report->dvl_lines;
+    if (!time_in_range(receive_time_us)) {
+        count_rejection({receive_time_us, dvl::RejectKind::BadValue,
+                         "receive time " + std::to_string(receive_time_us) + " us is out of range (at most +-2^53 us)"},
+                        report);
+        return false;
+    }
     const auto use = [&](auto&& result) -> bool {
         using T = std::decay_t<decltype(result)>;
         if constexpr (std::is_same_v<T, dvl::VelocityReport>) {
@@ -106,7 +124,7 @@ bool add_dvl_line(NavigationInput& input, std::string_view line, std::int64_t re
 }
 
 NavigationInput read_navigation_input(const std::filesystem::path& recording, NavigationReadReport* report) {
-    recording::RecordingReader reader(recording);
+    recording::RecordingReader reader(recording, recording::FileKind::Recording);
     NavigationInput input;
     NavigationReadReport local;
     NavigationReadReport& r = report != nullptr ? *report : local;
@@ -121,7 +139,8 @@ NavigationInput read_navigation_input(const std::filesystem::path& recording, Na
             sample.time_us = s.time_us;
             sample.specific_force_mps2 = Eigen::Vector3d(s.specific_force_mps2[0], s.specific_force_mps2[1], s.specific_force_mps2[2]);
             sample.angular_rate_rps = Eigen::Vector3d(s.angular_rate_rps[0], s.angular_rate_rps[1], s.angular_rate_rps[2]);
-            if (!sample.specific_force_mps2.allFinite() || !sample.angular_rate_rps.allFinite() ||
+            if (!time_in_range(sample.time_us) || !sample.specific_force_mps2.allFinite() ||
+                !sample.angular_rate_rps.allFinite() ||
                 (!input.imu.empty() && sample.time_us <= input.imu.back().time_us)) {
                 ++r.imu_out_of_order;
                 continue;

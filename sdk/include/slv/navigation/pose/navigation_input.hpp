@@ -39,6 +39,7 @@ struct DeviceClock {
     std::int64_t offset_us = 0;  // added to device times
     std::size_t reports = 0;     // reports the estimate used
     std::int64_t median_latency_us = 0;  // median receive - device time
+    std::size_t out_of_range = 0;  // reports left out: a time beyond +-2^53 us (no difference computed)
     [[nodiscard]] std::int64_t to_host_us(std::int64_t device_us) const { return device_us + offset_us; }
     [[nodiscard]] std::string describe() const;
 };
@@ -56,7 +57,8 @@ struct NavigationReadReport {
     std::array<std::size_t, 16> rejected_by_kind{};  // indexed by dvl::RejectKind
     std::vector<dvl::Rejection> first_rejections;  // up to 10, with reasons
     std::size_t imu_samples = 0;
-    std::size_t imu_out_of_order = 0;  // dropped: not later than the previous sample, or not finite
+    std::size_t imu_out_of_order = 0;  // dropped: not later than the previous sample, not finite, or a
+                                       // time beyond +-2^53 us
     std::size_t damaged_spans = 0;     // the reader's damage reports
     bool complete = false;             // the recording has its End and no damage
     [[nodiscard]] std::string describe() const;
