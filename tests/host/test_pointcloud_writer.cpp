@@ -41,6 +41,11 @@ std::string file_text(const std::filesystem::path& path) {
     return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+void write_text(const std::filesystem::path& path, const std::string& bytes) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << bytes;
+}
+
 void append_bytes(const std::filesystem::path& path, std::size_t count) {
     std::ofstream out(path, std::ios::binary | std::ios::app);
     for (std::size_t i = 0; i < count; ++i) out.put(static_cast<char>(0xA5));
@@ -352,4 +357,50 @@ TEST_CASE("point cloud: repair truncates a cut checkpoint and lowers an over-cla
     std::ofstream(dir / "junk.ply") << "not a cloud";
     CHECK_THROWS_AS(repair_cloud_file(dir / "junk.ply"), std::runtime_error);
     CHECK(file_text(dir / "junk.ply") == "not a cloud");
+}
+
+TEST_CASE("point cloud: a PCD header with two WIDTH lines is refused, and repair leaves no such file",
+          "[pointcloud][robustness]") {
+    TempDir dir("slv_cloud_dup");
+    const auto path = dir / "dup.pcd";
+    {
+        PcdCloudWriter writer(path, fast_options());
+        for (int i = 0; i < 3; ++i) writer.add(cloud_test_point(i));
+        writer.close();
+    }
+    std::string bytes = file_text(path);
+    // A second WIDTH line claiming 5 points, before the first: PCL trusts the last, a repair the first.
+    const std::size_t width = bytes.find("WIDTH");
+    REQUIRE(width != std::string::npos);
+    bytes.insert(width, "WIDTH 5\n");
+    write_text(path, bytes);
+    CHECK_THROWS_WITH(inspect_cloud_file(path), Catch::Contains("dup.pcd") && Catch::Contains("two WIDTH lines"));
+    CHECK_THROWS_WITH(repair_cloud_file(path), Catch::Contains("two WIDTH lines"));
+    CHECK(file_text(path) == bytes);  // untouched
+}
+
+TEST_CASE("point cloud: a count near 2^64 is an over-claim, not an overflow", "[pointcloud][robustness]") {
+    TempDir dir("slv_cloud_huge");
+    const auto path = dir / "huge.ply";
+    {
+        PlyCloudWriter writer(path, fast_options());
+        for (int i = 0; i < 2; ++i) writer.add(cloud_test_point(i));
+        writer.close();
+    }
+    std::string bytes = file_text(path);
+    const std::size_t count = bytes.find("element vertex ");
+    REQUIRE(count != std::string::npos);
+    const std::size_t field = count + std::string("element vertex ").size();
+    // 2^64 / 42 rounded up: times 42 it wraps to a small number of bytes.
+    const std::string hostile = "439208192231179801";
+    bytes.replace(field, kCountFieldWidth, std::string(kCountFieldWidth - hostile.size(), ' ') + hostile);
+    write_text(path, bytes);
+    const CloudFileInfo info = inspect_cloud_file(path);
+    CHECK(info.truncated());
+    CHECK(info.stored_points == 2);
+    CHECK(info.trailing_bytes == 0);  // claimed * 42 wrapped to 26 bytes: "58 trailing bytes" before
+    CHECK_THROWS_WITH(CloudReader(path), Catch::Contains("claims 439208192231179801 points but holds 2"));
+    const CloudRepair repair = repair_cloud_file(path);
+    CHECK(repair.points_after == 2);
+    CHECK(read_cloud_file(path).size() == 2);
 }

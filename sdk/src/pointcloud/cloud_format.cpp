@@ -100,12 +100,14 @@ CloudHeader parse_ply(std::string_view bytes, const std::string& what) {
             header.comments.emplace_back(text);
         } else if (words[0] == "obj_info") {
         } else if (words[0] == "format") {
+            if (format_seen) not_this_layout(what, "the header has two format lines");
             if (words.size() != 3 || words[1] != "binary_little_endian" || words[2] != "1.0") {
                 not_this_layout(what, "not binary_little_endian 1.0");
             }
             format_seen = true;
         } else if (words[0] == "element") {
-            if (element_seen || words.size() != 3 || words[1] != "vertex") not_this_layout(what, "elements other than vertex");
+            if (element_seen) not_this_layout(what, "the header has two element lines");
+            if (words.size() != 3 || words[1] != "vertex") not_this_layout(what, "elements other than vertex");
             header.point_count = parse_count(words[2], what);
             element_seen = true;
         } else if (words[0] == "property") {
@@ -141,9 +143,20 @@ CloudHeader parse_pcd(std::string_view bytes, const std::string& what) {
     };
     std::optional<std::uint64_t> width, points;
     bool version = false, fields_ok = false, sizes_ok = false, types_ok = false, counts_ok = false, height_ok = false;
+    std::vector<std::string_view> seen;
     for (std::size_t i = 0; i < lines.size(); ++i) {
         const auto words = tokens(lines[i]);
         if (words.empty()) continue;
+        if (words[0].front() != '#') {
+            // One line per field: readers differ in which of two they trust (PCL the last, a
+            // repair the first), so a file with two is refused rather than read either way.
+            if (std::find(seen.begin(), seen.end(), words[0]) != seen.end()) {
+                std::string detail = "the header has two ";
+                detail.append(words[0]).append(" lines");
+                not_this_layout(what, detail);
+            }
+            seen.push_back(words[0]);
+        }
         if (words[0].front() == '#') {
             std::string_view text = lines[i];
             text.remove_prefix(std::min(text.find_first_not_of("# "), text.size()));

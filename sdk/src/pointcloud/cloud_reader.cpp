@@ -30,8 +30,10 @@ CloudFileInfo inspect(std::ifstream& in, const std::filesystem::path& path) {
     info.file_bytes = size;
     const std::uint64_t data = size >= info.header.header_bytes ? size - info.header.header_bytes : 0;
     info.stored_points = data / kCloudRecordBytes;
-    const std::uint64_t claimed = info.header.point_count * std::uint64_t{kCloudRecordBytes};
-    info.trailing_bytes = data > claimed ? data - claimed : 0;
+    // A claimed count may be any uint64: compare in points, never multiply it.
+    info.trailing_bytes = info.header.point_count <= info.stored_points
+                              ? data - info.header.point_count * std::uint64_t{kCloudRecordBytes}
+                              : 0;
     return info;
 }
 
@@ -133,6 +135,13 @@ CloudRepair repair_cloud_file(const std::filesystem::path& path) {
                                 : set_count(header, "WIDTH ", repair.points_after) &&
                                       set_count(header, "POINTS ", repair.points_after);
             if (!ok) throw std::runtime_error("point cloud: cannot find the point count in '" + path.string() + "'");
+            // The rewritten header must claim exactly the points kept, as every reader sees it.
+            const CloudHeader rewritten = parse_cloud_header(header, path.string());
+            if (rewritten.point_count != repair.points_after || rewritten.counts_differ) {
+                throw std::runtime_error("point cloud: repairing '" + path.string() +
+                                         "': the rewritten header would not claim the " +
+                                         std::to_string(repair.points_after) + " points kept; the file is unchanged");
+            }
             if (::pwrite(fd, header.data(), header.size(), 0) != static_cast<ssize_t>(header.size())) {
                 throw io_error("rewriting the header");
             }
