@@ -13,6 +13,9 @@
 #include <vector>
 
 #include "slv/calibration/calibration_file.hpp"
+#include "slv/navigation/pose/navigation_input.hpp"
+#include "slv/pointcloud/cloud_writer.hpp"
+#include "slv/reconstruction/recording_cloud.hpp"
 #include "slv/recording/crc32.hpp"
 #include "slv/recording/recording_reader.hpp"
 #include "slv/recording/recording_writer.hpp"
@@ -555,4 +558,17 @@ TEST_CASE("A failed write names the file and the system's reason", "[recording][
     RecordingWriter writer("/dev/full");
     CHECK_THROWS_WITH(writer.write_frame(t0, 1000, 0, 1024, 1024, pixels(1024 * 1024, 1)),
                       Catch::Contains("/dev/full") && Catch::Contains("No space left on device"));
+}
+
+TEST_CASE("The cloud and navigation jobs refuse a sidecar given as the recording", "[recording][robustness]") {
+    slv::test::TempDir dir("slv_recording");
+    {
+        RecordingWriter truth(dir / "run.slvgt", FileKind::GroundTruth);
+        truth.finish(t0);
+    }
+    slv::pointcloud::MultiCloudWriter writer;
+    CHECK_THROWS_WITH(slv::reconstruction::recording_to_cloud(dir / "run.slvgt", {}, writer),
+                      Catch::Contains("run.slvgt") && Catch::Contains("is a ground-truth sidecar"));
+    CHECK_THROWS_WITH(slv::navigation::read_navigation_input(dir / "run.slvgt"),
+                      Catch::Contains("run.slvgt") && Catch::Contains("is a ground-truth sidecar"));
 }

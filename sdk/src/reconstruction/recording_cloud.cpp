@@ -15,7 +15,7 @@ namespace {
 // The sidecar's camera poses, read in step with the frames (both are in frame order).
 class TruthPoses {
 public:
-    explicit TruthPoses(const std::filesystem::path& path) : reader_(path) {}
+    explicit TruthPoses(const std::filesystem::path& path) : reader_(path, recording::FileKind::GroundTruth) {}
     std::optional<Eigen::Isometry3d> camera_pose(std::uint32_t frame_index) {
         while (true) {
             if (pending_ && pending_->first >= frame_index) {
@@ -61,7 +61,7 @@ std::uint64_t count_frames(const std::filesystem::path& path) {
 CloudJobReport recording_to_cloud(const std::filesystem::path& path, const CloudJobSettings& settings,
                                   pointcloud::CloudWriter& writer, const CloudJobProgress& progress) {
     const auto start = std::chrono::steady_clock::now();
-    recording::RecordingReader reader(path);
+    recording::RecordingReader reader(path, recording::FileKind::Recording);
     std::unique_ptr<TruthPoses> truth;
     if (!settings.vehicle_pose) {
         const auto sidecar = std::filesystem::path(path).replace_extension(".slvgt");
