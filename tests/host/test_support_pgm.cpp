@@ -1,6 +1,7 @@
 // Tests of the PGM reader/writer in tests/support.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -118,4 +119,19 @@ TEST_CASE("GrayImage::view describes the pixels", "[support][pgm]") {
     img.pixels.pop_back();
     CHECK_THROWS_AS(img.view(), std::logic_error);
     CHECK_THROWS_AS(slv::test::encode_pgm(img), std::runtime_error);
+}
+
+TEST_CASE("PGM: sizes beyond what an image view holds, and oversized files, are refused first", "[support][pgm][robustness]") {
+    slv::test::TempDir dir("slv_pgm");
+    require_refused(dir, "wide.pgm", "P5\n65536 1\n255\n" + pixels_of(65536), "width is above 65535");
+    // A file larger than any frame is refused before a byte of it is read (a sparse file here).
+    const auto huge = dir / "huge.pgm";
+    write_bytes(huge, "P5\n8192 8193\n255\n");
+    std::filesystem::resize_file(huge, slv::io::kMaxPgmFileBytes + 1);
+    CHECK_THROWS_WITH(slv::test::read_pgm(huge), Catch::Contains("huge.pgm") && Catch::Contains("larger than"));
+}
+
+TEST_CASE("PGM: a failed write gives the system's reason", "[support][pgm][robustness]") {
+    CHECK_THROWS_WITH(slv::test::write_pgm("/dev/full", gradient(4, 4)),
+                      Catch::Contains("/dev/full") && Catch::Contains("No space left on device"));
 }

@@ -1,5 +1,8 @@
 #include "slv/io/pgm.hpp"
 
+#include "slv/io/stream_error.hpp"
+
+#include <cerrno>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -61,7 +64,7 @@ struct HeaderReader {
         long value = 0;
         while (pos < bytes.size() && bytes[pos] >= '0' && bytes[pos] <= '9') {
             value = value * 10 + (bytes[pos] - '0');
-            if (value > 1'000'000) fail(source, std::string("bad header: ") + name + " is too large");
+            if (value > 65'535) fail(source, std::string("bad header: ") + name + " is above 65535");
             ++pos;
         }
         if (pos >= bytes.size()) fail(source, std::string("truncated header (after ") + name + ")");
@@ -110,10 +113,18 @@ GrayImage parse_pgm(std::span<const std::uint8_t> bytes, const std::string& sour
 }
 
 GrayImage read_pgm(const std::filesystem::path& path) {
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (ec) fail(path.string(), "cannot open for reading: " + ec.message());
+    if (size > kMaxPgmFileBytes) {
+        fail(path.string(), std::to_string(size) + " bytes is larger than the " + std::to_string(kMaxPgmFileBytes) +
+                                " bytes a frame may have (8192 x 8192 pixels)");
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) fail(path.string(), "cannot open for reading");
-    const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    if (in.bad()) fail(path.string(), "read error");
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+    in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    if (static_cast<std::uintmax_t>(in.gcount()) != size) fail(path.string(), "read error (changed while being read?)");
     return parse_pgm(bytes, path.string());
 }
 
@@ -129,11 +140,12 @@ std::vector<std::uint8_t> encode_pgm(const GrayImage& image) {
 
 void write_pgm(const std::filesystem::path& path, const GrayImage& image) {
     const std::vector<std::uint8_t> bytes = encode_pgm(image);
+    errno = 0;
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out) fail(path.string(), "cannot open for writing");
+    if (!out) fail(path.string(), "cannot open for writing: " + stream_failure_reason(out, errno));
     out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     out.close();
-    if (!out) fail(path.string(), "write error");
+    if (!out) fail(path.string(), "write error: " + stream_failure_reason(out, errno));
 }
 
 }  // namespace slv::io

@@ -36,10 +36,13 @@ private:
 
 // Parses a P5 image with maxval 255; '#' comments are accepted anywhere in the header.
 // `source_name` only labels the error messages. Throws std::runtime_error naming the source and
-// the fault: wrong magic, truncated header or data, bad size, maxval != 255, trailing bytes.
+// the fault: wrong magic, truncated header or data, bad size (each side 1..65535, what ImageView
+// holds), maxval != 255, trailing bytes. Allocates only after the data is known to be there.
 [[nodiscard]] GrayImage parse_pgm(std::span<const std::uint8_t> bytes, const std::string& source_name);
 
-// Reads a file with parse_pgm; throws std::runtime_error if it cannot be opened.
+// Reads a file with parse_pgm; throws std::runtime_error if it cannot be opened or is larger than
+// kMaxPgmFileBytes (checked before anything is read).
+inline constexpr std::uintmax_t kMaxPgmFileBytes = 64u * 1024u * 1024u;
 [[nodiscard]] GrayImage read_pgm(const std::filesystem::path& path);
 
 // Encodes as "P5\n<w> <h>\n255\n" + pixels; throws std::runtime_error if the image is malformed.
