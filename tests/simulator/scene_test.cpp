@@ -1,6 +1,9 @@
 // Scene primitives (exact hits, normals, first hit), pipelines with torus bends, the starfish mesh,
 // the presets and the scene JSON.
 #include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
 
 #include <catch2/catch.hpp>
 
@@ -196,4 +199,49 @@ TEST_CASE("seabed texture: a zero or negative scale is refused", "[sim][scene]")
     texture.scales_mm = {10.0, 0.0};
     texture.weights = {0.5, 0.5};
     CHECK_THROWS_WITH(plane.set_texture(texture), Catch::Contains("scales_mm[1]"));
+}
+
+TEST_CASE("scene JSON: every value is checked, the refusal names its field", "[sim][scene][robustness]") {
+    const auto refusal = [](const nlohmann::json& scene) -> std::string {
+        try {
+            static_cast<void>(scene_from_json(scene));
+        } catch (const std::runtime_error& e) {
+            return e.what();
+        }
+        return "accepted";
+    };
+    const nlohmann::json base = preset_scene_json("curved-pipe");
+    const auto with = [&](const nlohmann::json::json_pointer& where, const nlohmann::json& value) {
+        nlohmann::json scene = base;
+        scene[where] = value;
+        return refusal(scene);
+    };
+    using P = nlohmann::json::json_pointer;
+    CHECK(refusal(base) == "accepted");
+    CHECK_THAT(with(P("/objects/0/radius_mm"), std::nan("")), Catch::Contains("'objects[0].radius_mm'") && Catch::Contains("finite"));
+    CHECK_THAT(with(P("/objects/0/radius_mm"), -37.5), Catch::Contains("'objects[0].radius_mm'") && Catch::Contains("positive"));
+    CHECK_THAT(with(P("/objects/0/radius_mm"), "wide"), Catch::Contains("'objects[0].radius_mm'") && Catch::Contains("number"));
+    CHECK_THAT(with(P("/objects/0/albedo"), 2.0), Catch::Contains("'objects[0].albedo'") && Catch::Contains("0..1"));
+    CHECK_THAT(with(P("/objects/0/axis_vertices_mm/1/2"), std::numeric_limits<double>::infinity()),
+               Catch::Contains("'objects[0].axis_vertices_mm[1][2]'"));
+    CHECK_THAT(with(P("/objects/0/axis_vertices_mm/1"), base["objects"][0]["axis_vertices_mm"][0]),
+               Catch::Contains("'objects[0].axis_vertices_mm[1]'") && Catch::Contains("zero length"));
+    CHECK_THAT(with(P("/water/attenuation_per_m"), -1.0), Catch::Contains("'water.attenuation_per_m'"));
+    CHECK_THAT(with(P("/seabed/texture/weights"), nlohmann::json::array({1.0})), Catch::Contains("'seabed.texture.weights'"));
+    CHECK_THAT(with(P("/seabed/normal"), nlohmann::json::array({0.0, 0.0, 0.0})), Catch::Contains("'seabed.normal'"));
+    CHECK_THAT(with(P("/objects/0/end_caps"), "yes"), Catch::Contains("'objects[0].end_caps'"));
+    CHECK_THAT(with(P("/objects"), nlohmann::json::object()), Catch::Contains("'objects'") && Catch::Contains("array"));
+}
+
+TEST_CASE("scene JSON: a pipeline of listed primitives is checked like any other", "[sim][scene][robustness]") {
+    nlohmann::json scene = preset_scene_json("straight-pipe");
+    auto& pipe = scene["objects"][0];
+    pipe["primitives"] = nlohmann::json::array({{{"type", "cylinder"}, {"name", "pipe0/seg0"},
+                                                 {"p0_mm", {0.0, 0.0, 37.5}}, {"p1_mm", {0.0, 0.0, 37.5}},
+                                                 {"radius_mm", 37.5}}});
+    CHECK_THROWS_WITH(scene_from_json(scene), Catch::Contains("'objects[0].primitives[0].p1_mm'"));
+    pipe["primitives"][0]["p1_mm"] = {700.0, 0.0, 37.5};
+    pipe["axis_vertices_mm"] = nlohmann::json::array({{0.0, 0.0, 37.5}});
+    CHECK_THROWS_WITH(scene_from_json(scene), Catch::Contains("'objects[0].axis_vertices_mm'") &&
+                                                  Catch::Contains("at least two vertices"));
 }

@@ -127,3 +127,42 @@ TEST_CASE("survey: noise-free flat target, extraction within 0.1 px of the simul
     REQUIRE(compared >= 0.98 * 2 * 1280);
     REQUIRE(worst <= 0.1);
 }
+
+TEST_CASE("survey: a pipeline of listed primitives needs a two-vertex axis to be followed", "[survey][robustness]") {
+    test::TempDir dir;
+    nlohmann::json scene = sim::scene::preset_scene_json("straight-pipe");
+    auto& pipe = scene["objects"][0];
+    pipe["primitives"] = nlohmann::json::array({{{"type", "cylinder"}, {"name", "pipe0/seg0"},
+                                                 {"p0_mm", {-700.0, 0.0, 37.5}}, {"p1_mm", {700.0, 0.0, 37.5}},
+                                                 {"radius_mm", 37.5}}});
+    pipe["axis_vertices_mm"] = nlohmann::json::array({{0.0, 0.0, 37.5}});  // one vertex: no leg to follow
+    {
+        std::ofstream out(dir / "one_vertex.json");
+        out << scene.dump();
+    }
+    sim::SurveySettings settings;
+    settings.scene_file = dir / "one_vertex.json";
+    settings.max_frames = 1;
+    REQUIRE_THROWS_WITH(sim::run_survey(settings, calibration::default_calibration(), dir / "out"),
+                        Catch::Contains("objects[0].axis_vertices_mm") && Catch::Contains("at least two vertices"));
+    pipe.erase("axis_vertices_mm");
+    {
+        std::ofstream out(dir / "no_axis.json");
+        out << scene.dump();
+    }
+    settings.scene_file = dir / "no_axis.json";
+    REQUIRE_THROWS_WITH(sim::run_survey(settings, calibration::default_calibration(), dir / "out"),
+                        Catch::Contains("objects[0].axis_vertices_mm") && Catch::Contains("missing"));
+}
+
+TEST_CASE("survey: a scene file nested 200,000 levels deep is refused, naming the file", "[survey][robustness]") {
+    test::TempDir dir;
+    {
+        std::ofstream out(dir / "deep.json");
+        out << R"({"objects":[],"name":)" << std::string(200'000, '[') << std::string(200'000, ']') << "}";
+    }
+    sim::SurveySettings settings;
+    settings.scene_file = dir / "deep.json";
+    REQUIRE_THROWS_WITH(sim::run_survey(settings, calibration::default_calibration(), dir / "out"),
+                        Catch::Contains("deep.json") && Catch::Contains("nested deeper than 64"));
+}

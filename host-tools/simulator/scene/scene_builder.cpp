@@ -3,12 +3,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "scene_fields.hpp"
+
 namespace slv::sim::scene {
 namespace {
 
 using nlohmann::json;
-
-Eigen::Vector3d vec3(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
 
 template <class T>
 T& add(Scene& scene, std::unique_ptr<T> primitive, SurfaceLabel label, double albedo) {
@@ -25,62 +25,110 @@ Eigen::Matrix3d yaw_axes(double yaw_deg) {
     return Eigen::AngleAxisd(yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
+namespace f = fields;
+
+constexpr double kMaxAngleDeg = 360.0;
+
+double albedo_of(const json& j, const std::string& path, const std::string& key, double fallback) {
+    return f::number_or(j, key, path, fallback, 0.0, 1.0);
+}
+
+// A pipe's axis: at least two vertices, no two consecutive ones equal (a leg needs a direction).
+std::vector<Eigen::Vector3d> axis_of(const json& o, const std::string& path) {
+    const json& list = f::array(o, "axis_vertices_mm", path);
+    const std::string where = f::join(path, "axis_vertices_mm");
+    if (list.size() < 2) f::refuse(where, "must list at least two vertices (has " + std::to_string(list.size()) + ")");
+    std::vector<Eigen::Vector3d> vertices;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        vertices.push_back(f::point(list[i], f::index(where, i)));
+        if (i > 0 && (vertices[i] - vertices[i - 1]).norm() < 1e-6) {
+            f::refuse(f::index(where, i), "repeats the vertex before it (a leg of zero length)");
+        }
+    }
+    return vertices;
+}
+
 // One primitive listed explicitly (the reference frames' "primitives").
-void add_listed_primitive(Scene& scene, const json& p, const std::string& object, const std::string& object_type,
-                          double default_albedo) {
-    const std::string type = p.at("type");
-    SurfaceLabel label{p.at("name"), object, object_type};
-    const double albedo = p.value("albedo", default_albedo);
+void add_listed_primitive(Scene& scene, const json& p, const std::string& path, const std::string& object,
+                          const std::string& object_type, double default_albedo) {
+    f::require_object(p, path);
+    const std::string type = f::text(p, "type", path);
+    SurfaceLabel label{f::text(p, "name", path), object, object_type};
+    const double albedo = albedo_of(p, path, "albedo", default_albedo);
     if (type == "cylinder") {
-        add(scene, std::make_unique<Cylinder>(vec3(p.at("p0_mm")), vec3(p.at("p1_mm")), p.at("radius_mm").get<double>()),
-            label, albedo);
+        const Eigen::Vector3d p0 = f::point(p, "p0_mm", path), p1 = f::point(p, "p1_mm", path);
+        if ((p1 - p0).norm() < 1e-6) f::refuse(f::join(path, "p1_mm"), "equals p0_mm (a cylinder of zero length)");
+        add(scene, std::make_unique<Cylinder>(p0, p1, f::positive(p, "radius_mm", path)), label, albedo);
     } else if (type == "disc") {
-        add(scene, std::make_unique<Disc>(vec3(p.at("centre_mm")), vec3(p.at("normal")), p.at("radius_mm").get<double>()),
+        add(scene, std::make_unique<Disc>(f::point(p, "centre_mm", path), f::direction(p, "normal", path),
+                                          f::positive(p, "radius_mm", path)),
             label, albedo);
     } else if (type == "box") {
+        const json& rows = f::array(p, "axes", path);
+        if (rows.size() != 3) f::refuse(f::join(path, "axes"), "must hold three rows");
         Eigen::Matrix3d axes;
-        for (int i = 0; i < 3; ++i) axes.col(i) = vec3(p.at("axes").at(static_cast<std::size_t>(i)));
-        add(scene, std::make_unique<Box>(vec3(p.at("centre_mm")), axes, vec3(p.at("half_extents_mm"))), label, albedo);
+        for (std::size_t i = 0; i < 3; ++i) {
+            const std::string row = f::index(f::join(path, "axes"), i);
+            const Eigen::Vector3d axis = f::point(rows[i], row);
+            if (!(axis.norm() > 1e-9)) f::refuse(row, "must be a direction (not all zero)");
+            axes.col(static_cast<Eigen::Index>(i)) = axis;
+        }
+        const Eigen::Vector3d half = f::point(p, "half_extents_mm", path);
+        if (!(half.minCoeff() > 0.0)) f::refuse(f::join(path, "half_extents_mm"), "must be three positive numbers");
+        add(scene, std::make_unique<Box>(f::point(p, "centre_mm", path), axes, half), label, albedo);
     } else if (type == "sphere") {
-        add(scene, std::make_unique<Sphere>(vec3(p.at("centre_mm")), p.at("radius_mm").get<double>()), label, albedo);
+        add(scene, std::make_unique<Sphere>(f::point(p, "centre_mm", path), f::positive(p, "radius_mm", path)), label,
+            albedo);
     } else {
-        throw std::runtime_error("scene: unknown primitive type '" + type + "'");
+        f::refuse(f::join(path, "type"), "is '" + type + "': not a primitive type (cylinder, disc, box, sphere)");
     }
 }
 
-void add_object(Scene& scene, const json& o) {
-    const std::string type = o.at("type");
-    const std::string name = o.at("name");
+void add_object(Scene& scene, const json& o, const std::string& path) {
+    f::require_object(o, path);
+    const std::string type = f::text(o, "type", path);
+    const std::string name = f::text(o, "name", path);
     const std::string object_type = object_type_label(type);
-    const double albedo = o.value("albedo", 0.5);
+    const double albedo = albedo_of(o, path, "albedo", 0.5);
     if (o.contains("primitives")) {
-        for (const auto& p : o.at("primitives")) add_listed_primitive(scene, p, name, object_type, albedo);
+        const json& list = f::array(o, "primitives", path);
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            add_listed_primitive(scene, list[i], f::index(f::join(path, "primitives"), i), name, object_type, albedo);
+        }
+        // The survey runner follows a pipeline's axis, listed primitives or not: check it here too.
+        if (type == "pipeline" && o.contains("axis_vertices_mm")) static_cast<void>(axis_of(o, path));
         return;
     }
     if (type == "pipeline") {
-        std::vector<Eigen::Vector3d> vertices;
-        for (const auto& v : o.at("axis_vertices_mm")) vertices.push_back(vec3(v));
-        const double radius = o.at("radius_mm");
-        add_pipeline(scene, name, vertices, radius, o.value("bend_radius_mm", 3.0 * radius), albedo,
-                     o.value("end_caps", true));
+        const std::vector<Eigen::Vector3d> vertices = axis_of(o, path);
+        const double radius = f::positive(o, "radius_mm", path);
+        add_pipeline(scene, name, vertices, radius, f::positive_or(o, "bend_radius_mm", path, 3.0 * radius), albedo,
+                     f::flag_or(o, "end_caps", path, true));
     } else if (type == "plate" || type == "box") {
         // size: x, y, height above centre_bottom; sunk_mm: how far it extends below centre_bottom.
-        const Eigen::Vector3d size = vec3(o.at("size_mm"));
-        const double sunk = o.value("sunk_mm", 0.0);
-        const Eigen::Vector3d bottom = vec3(o.at("centre_bottom_mm"));
+        const Eigen::Vector3d size = f::point(o, "size_mm", path);
+        if (!(size.minCoeff() > 0.0)) f::refuse(f::join(path, "size_mm"), "must be three positive numbers");
+        const double sunk = f::number_or(o, "sunk_mm", path, 0.0, 0.0, fields::kMaxLengthMm);
+        const Eigen::Vector3d bottom = f::point(o, "centre_bottom_mm", path);
         const Eigen::Vector3d centre = bottom + Eigen::Vector3d(0, 0, 0.5 * (size.z() - sunk));
         const Eigen::Vector3d half(0.5 * size.x(), 0.5 * size.y(), 0.5 * (size.z() + sunk));
-        add(scene, std::make_unique<Box>(centre, yaw_axes(o.value("yaw_deg", 0.0)), half),
+        add(scene,
+            std::make_unique<Box>(centre, yaw_axes(f::number_or(o, "yaw_deg", path, 0.0, -kMaxAngleDeg, kMaxAngleDeg)),
+                                  half),
             SurfaceLabel{name + "/box", name, object_type}, albedo);
     } else if (type == "sphere") {
-        add(scene, std::make_unique<Sphere>(vec3(o.at("centre_mm")), o.at("radius_mm").get<double>()),
+        add(scene, std::make_unique<Sphere>(f::point(o, "centre_mm", path), f::positive(o, "radius_mm", path)),
             SurfaceLabel{name, name, object_type}, albedo);
     } else if (type == "starfish") {
-        add_starfish(scene, name, vec3(o.at("centre_bottom_mm")), o.value("outer_radius_mm", 60.0),
-                     o.value("inner_radius_mm", 22.0), o.value("centre_height_mm", 14.0), o.value("tip_height_mm", 4.0),
-                     o.value("yaw_deg", 0.0), albedo);
+        const double outer = f::positive_or(o, "outer_radius_mm", path, 60.0);
+        const double inner = f::positive_or(o, "inner_radius_mm", path, 22.0);
+        if (inner >= outer) f::refuse(f::join(path, "inner_radius_mm"), "must be smaller than outer_radius_mm");
+        add_starfish(scene, name, f::point(o, "centre_bottom_mm", path), outer, inner,
+                     f::positive_or(o, "centre_height_mm", path, 14.0),
+                     f::number_or(o, "tip_height_mm", path, 4.0, 0.0, fields::kMaxLengthMm),
+                     f::number_or(o, "yaw_deg", path, 0.0, -kMaxAngleDeg, kMaxAngleDeg), albedo);
     } else {
-        throw std::runtime_error("scene: unknown object type '" + type + "'");
+        f::refuse(f::join(path, "type"), "is '" + type + "': not an object type (pipeline, plate, box, sphere, starfish)");
     }
 }
 
@@ -171,38 +219,52 @@ void add_starfish(Scene& scene, const std::string& name, const Eigen::Vector3d& 
 }
 
 Scene scene_from_json(const json& j) {
+    f::require_object(j, "(scene)");
     Scene scene;
-    scene.name = j.value("name", "");
+    scene.name = f::text_or(j, "name", "", "");
     if (j.contains("seabed")) {
-        const auto& s = j.at("seabed");
-        auto plane = std::make_unique<Plane>(s.contains("normal") ? vec3(s.at("normal")) : Eigen::Vector3d::UnitZ(),
-                                             s.value("z_mm", 0.0));
+        const json& s = f::object(j, "seabed", "");
+        const Eigen::Vector3d normal = s.contains("normal") ? f::direction(s, "normal", "seabed") : Eigen::Vector3d::UnitZ();
+        auto plane = std::make_unique<Plane>(normal, f::number_or(s, "z_mm", "seabed", 0.0, -f::kMaxLengthMm, f::kMaxLengthMm));
         if (s.contains("texture")) {
-            const auto& t = s.at("texture");
+            const json& t = f::object(s, "texture", "seabed");
             Plane::Texture texture;
-            texture.amplitude = t.value("amplitude", 0.0);
-            texture.scales_mm = t.value("scales_mm", std::vector<double>{});
-            texture.weights = t.value("weights", std::vector<double>{});
-            texture.seed = t.value("seed", std::uint64_t{1});
+            texture.amplitude = f::number_or(t, "amplitude", "seabed.texture", 0.0, 0.0, 10.0);
+            texture.scales_mm = f::numbers_or(t, "scales_mm", "seabed.texture", 1e-3, f::kMaxLengthMm);
+            texture.weights = f::numbers_or(t, "weights", "seabed.texture", -10.0, 10.0);
+            if (texture.weights.size() != texture.scales_mm.size()) {
+                f::refuse("seabed.texture.weights", "must hold one weight per entry of scales_mm");
+            }
+            texture.seed = f::count_or(t, "seed", "seabed.texture", 1);
             plane->set_texture(texture);
         }
-        add(scene, std::move(plane), SurfaceLabel{s.value("name", "seabed"), s.value("name", "seabed"), "seabed"},
-            s.value("albedo_mean", 0.3));
+        const std::string name = f::text_or(s, "name", "seabed", "seabed");
+        add(scene, std::move(plane), SurfaceLabel{name, name, "seabed"}, albedo_of(s, "seabed", "albedo_mean", 0.3));
     }
-    if (j.contains("objects"))
-        for (const auto& o : j.at("objects")) add_object(scene, o);
+    if (j.contains("objects")) {
+        const json& list = f::array(j, "objects", "");
+        for (std::size_t i = 0; i < list.size(); ++i) add_object(scene, list[i], f::index("objects", i));
+    }
     if (j.contains("water")) {
-        const auto& w = j.at("water");
-        scene.water.attenuation_per_m = w.value("attenuation_per_m", 0.2);
-        scene.water.backscatter_per_m = w.value("backscatter_per_m", 0.0);
+        const json& w = f::object(j, "water", "");
+        scene.water.attenuation_per_m = f::number_or(w, "attenuation_per_m", "water", 0.2, 0.0, 100.0);
+        scene.water.backscatter_per_m = f::number_or(w, "backscatter_per_m", "water", 0.0, 0.0, 100.0);
         if (w.contains("current_mm_s")) {
-            const auto c = vec3(w.at("current_mm_s"));
+            const Eigen::Vector3d c = f::point(w, "current_mm_s", "water");
+            if (c.norm() > 10'000.0) f::refuse("water.current_mm_s", "is faster than 10 m/s");
             for (int i = 0; i < 3; ++i) scene.water.current_mm_s[i] = c[i];
         }
     }
-    if (j.contains("ambient"))
-        scene.ambient.downwelling_irradiance_W_m2 = j.at("ambient").value("downwelling_irradiance_W_m2", 20.0);
+    if (j.contains("ambient")) {
+        scene.ambient.downwelling_irradiance_W_m2 =
+            f::number_or(f::object(j, "ambient", ""), "downwelling_irradiance_W_m2", "ambient", 20.0, 0.0, 1e4);
+    }
     return scene;
+}
+
+std::vector<Eigen::Vector3d> pipeline_axis_vertices(const json& object, const std::string& path) {
+    f::require_object(object, path);
+    return axis_of(object, path);
 }
 
 std::vector<std::string> preset_names() {

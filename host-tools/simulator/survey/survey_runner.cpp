@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "slv/io/json_input.hpp"
 #include "slv/recording/recording_writer.hpp"
 #include "slv/sim/navigation/dvl_a50.hpp"
 #include "slv/sim/navigation/imu.hpp"
@@ -26,12 +27,20 @@ struct SurveyPath {
 };
 
 // The pipeline's axis, or a straight pass over the scene's origin for the object scans.
+// scene_from_json has checked the scene already; a pipeline given as listed primitives must still
+// have an axis to follow.
 SurveyPath survey_path(const json& scene) {
-    for (const auto& object : scene.at("objects")) {
+    const json& objects = scene.at("objects");
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+        const json& object = objects[i];
         if (object.at("type") == "pipeline") {
+            const std::string where = "objects[" + std::to_string(i) + "]";
             SurveyPath path;
-            for (const auto& v : object.at("axis_vertices_mm")) {
-                path.points_m.emplace_back(v[0].get<double>() / 1000.0, v[1].get<double>() / 1000.0, v[2].get<double>() / 1000.0);
+            for (const Eigen::Vector3d& v : scene::pipeline_axis_vertices(object, where)) path.points_m.push_back(v / 1000.0);
+            if (!object.contains("radius_mm") || !object.at("radius_mm").is_number() ||
+                !(object.at("radius_mm").get<double>() > 0.0 && object.at("radius_mm").get<double>() <= 1e8)) {
+                throw std::runtime_error("scene: field '" + where + ".radius_mm' must be a positive number: the survey "
+                                         "keeps its distance from the pipe's top (docs/scene-format.md)");
             }
             path.top_above_points_m = object.at("radius_mm").get<double>() / 1000.0;
             return path;
@@ -108,15 +117,11 @@ json load_scene_json(const SurveySettings& settings) {
     if (settings.scene_file.empty()) {
         return scene::preset_scene_json(settings.preset);
     }
-    std::ifstream in(settings.scene_file);
-    if (!in) {
-        throw std::runtime_error("survey: cannot open scene file " + settings.scene_file.string());
-    }
     json document;
     try {
-        document = json::parse(in);
-    } catch (const json::parse_error& e) {
-        throw std::runtime_error("survey: " + settings.scene_file.string() + " is not valid JSON: " + e.what());
+        document = io::read_json_file(settings.scene_file);
+    } catch (const io::JsonInputError& e) {
+        throw std::runtime_error(std::string("survey: scene file ") + e.what());
     }
     json scene = document.contains("scene") ? document.at("scene") : document;
     if (!scene.contains("objects")) {

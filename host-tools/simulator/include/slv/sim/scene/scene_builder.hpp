@@ -12,8 +12,13 @@ namespace slv::sim::scene {
 
 // Parses a scene JSON object. Objects that list "primitives" (as the reference frames do) are
 // built from those exactly; otherwise from their high-level description. Throws
-// std::runtime_error on an unknown type or a missing key.
+// std::runtime_error naming the field's path ("objects[0].radius_mm") on an unknown type, a missing
+// key, a value of the wrong type, or a number that is not finite or out of its range.
 [[nodiscard]] Scene scene_from_json(const nlohmann::json& scene_json);
+
+// The checked axis of a pipeline object (at `path`, e.g. "objects[0]"): at least two vertices, no
+// leg of zero length. Throws std::runtime_error naming the field otherwise.
+[[nodiscard]] std::vector<Eigen::Vector3d> pipeline_axis_vertices(const nlohmann::json& object, const std::string& path);
 
 // The named presets: square-plate, starfish, straight-pipe, curved-pipe, spatial-pipe,
 // turbid-water, long-pipeline, buried-pipe, cross-current. Throws std::invalid_argument otherwise.
