@@ -290,3 +290,33 @@ TEST_CASE("A calibration whose laser never reaches the image is refused, saying 
     REQUIRE_THROWS_AS(derive_extraction_setup(cal.geometry), std::invalid_argument);
     REQUIRE_THROWS_WITH(derive_extraction_setup(cal.geometry), Catch::Contains("both lasers' stripes"));
 }
+
+TEST_CASE("Hostile calibration files are refused naming the file, the field and what to do", "[calibration][robustness]") {
+    slv::test::TempDir dir("slv_calibration");
+    const auto path = dir / "hostile.json";
+    std::string text = default_document().dump();
+
+    SECTION("a number beyond double's range") {
+        const std::size_t fx = text.find("\"fx\":");
+        REQUIRE(fx != std::string::npos);
+        const std::size_t end = text.find_first_of(",}", fx);
+        text.replace(fx, end - fx, "\"fx\":1e999");
+        write_text(path, text);
+        CHECK_THROWS_WITH(read_calibration(path), Catch::Contains("hostile.json") &&
+                                                      Catch::Contains("intrinsics.fx") &&
+                                                      Catch::Contains("write a finite number"));
+    }
+    SECTION("a string where a number belongs") {
+        json doc = default_document();
+        doc["lasers"][1]["origin_mm"][2] = "0";
+        write_text(path, doc.dump());
+        CHECK_THROWS_WITH(read_calibration(path), Catch::Contains("hostile.json") &&
+                                                      Catch::Contains("lasers[1].origin_mm[2]") &&
+                                                      Catch::Contains("must be a number"));
+    }
+    SECTION("nesting 200,000 levels deep") {
+        const std::size_t depth = 200'000;
+        write_text(path, R"({"format":"slv-calibration","name":)" + std::string(depth, '[') + std::string(depth, ']') + "}");
+        CHECK_THROWS_WITH(read_calibration(path), Catch::Contains("hostile.json") && Catch::Contains("nested deeper than 64"));
+    }
+}

@@ -91,6 +91,16 @@ DepthRange stripe_depth_range(const optics::SensorGeometry& sensor, const DepthR
 
 namespace {
 
+// A derived setting as the extraction's 16-bit field, range-checked before the cast (a cast of an
+// out-of-range double is undefined and printed nonsense such as "-2147483648 mm").
+std::uint16_t setting_u16(double value, const char* setting, const char* fields) {
+    if (!std::isfinite(value) || value < 0.0 || value > 65535.0) {
+        throw std::invalid_argument(std::string("stripe extraction: the calibration gives ") + setting + " = " +
+                                    std::to_string(value) + ", outside 0..65535; check the calibration's " + fields);
+    }
+    return static_cast<std::uint16_t>(value);
+}
+
 // Lateral position (camera y) of a laser's central ray at depth z, in water.
 std::optional<double> central_ray_y(const optics::SensorGeometry& sensor, int laser, double z) {
     const optics::LineLaser& l = sensor.lasers[static_cast<std::size_t>(laser)];
@@ -114,9 +124,10 @@ std::unique_ptr<ExtractionSetup> derive_extraction_setup(const optics::SensorGeo
     // the depth range the two stripes (and a raised pipe's) span nearly the whole image.
     base.roi_half_width = static_cast<std::uint16_t>(sensor.camera.height - 1);
     const DepthRange stripe_range = stripe_depth_range(sensor, *range);
-    base.min_depth_mm = static_cast<std::uint16_t>(std::ceil(stripe_range.min_mm));
-    base.max_depth_mm = static_cast<std::uint16_t>(std::floor(stripe_range.max_mm));
-    base.pair_min_depth_mm = static_cast<std::uint16_t>(std::ceil(range->min_mm));
+    constexpr const char* kLaserFields = "lasers (origin_mm, central_dir) and intrinsics";
+    base.min_depth_mm = setting_u16(std::ceil(stripe_range.min_mm), "min_depth_mm", kLaserFields);
+    base.max_depth_mm = setting_u16(std::floor(stripe_range.max_mm), "max_depth_mm", kLaserFields);
+    base.pair_min_depth_mm = setting_u16(std::ceil(range->min_mm), "pair_min_depth_mm", kLaserFields);
     // Both stripes on one seabed: their depths differ by the sheets' distance on the seabed times
     // the tangent of the steepest tilt (slope with roll or pitch), plus a margin for the row peaks'
     // depth being read at one column.
@@ -125,7 +136,9 @@ std::unique_ptr<ExtractionSetup> derive_extraction_setup(const optics::SensorGeo
         const auto y1 = central_ray_y(sensor, 0, z), y2 = central_ray_y(sensor, 1, z);
         if (y1 && y2) widest = std::max(widest, std::abs(*y1 - *y2));
     }
-    base.max_seabed_step_mm = static_cast<std::uint16_t>(std::ceil(widest * std::tan(kMaxSeabedTiltDeg * M_PI / 180.0)) + 20.0);
+    base.max_seabed_step_mm = setting_u16(std::ceil(widest * std::tan(kMaxSeabedTiltDeg * M_PI / 180.0)) + 20.0,
+                                          "max_seabed_step_mm (the lasers' spacing times the steepest seabed tilt)",
+                                          "lasers[0].origin_mm and lasers[1].origin_mm (their spacing), central_dir");
     auto setup = std::make_unique<ExtractionSetup>();
     setup->depth_range = *range;
     setup->stripe_range = stripe_range;

@@ -31,9 +31,10 @@ void check_triangulable(const ExactSheetModel& exact, const SheetTableSettings& 
                 if (p && p->point.z() >= range.min_depth_mm && p->point.z() <= range.max_depth_mm) ++seen;
             }
         if (seen < kMinSeenNodes) {
+            // The depths as doubles: a cast of a non-finite or huge one to int would print nonsense.
             throw std::invalid_argument("triangulation: laser " + std::to_string(laser + 1) + "'s sheet is not seen by the camera between " +
-                                        std::to_string(static_cast<int>(range.min_depth_mm)) + " and " +
-                                        std::to_string(static_cast<int>(range.max_depth_mm)) + " mm: check " + laser_field(laser) +
+                                        std::to_string(range.min_depth_mm) + " and " +
+                                        std::to_string(range.max_depth_mm) + " mm: check " + laser_field(laser) +
                                         " (origin_mm, central_dir, fan_dir) against the camera");
         }
     }
