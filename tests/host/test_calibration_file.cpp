@@ -302,16 +302,14 @@ TEST_CASE("Hostile calibration files are refused naming the file, the field and 
         const std::size_t end = text.find_first_of(",}", fx);
         text.replace(fx, end - fx, "\"fx\":1e999");
         write_text(path, text);
-        CHECK_THROWS_WITH(read_calibration(path), Catch::Contains("hostile.json") &&
-                                                      Catch::Contains("intrinsics.fx") &&
-                                                      Catch::Contains("write a finite number"));
+        CHECK_THROWS_WITH(read_calibration(path),
+                          Catch::Contains("hostile.json") && Catch::Contains("intrinsics.fx") && Catch::Contains("write a finite number"));
     }
     SECTION("a string where a number belongs") {
         json doc = default_document();
         doc["lasers"][1]["origin_mm"][2] = "0";
         write_text(path, doc.dump());
-        CHECK_THROWS_WITH(read_calibration(path), Catch::Contains("hostile.json") &&
-                                                      Catch::Contains("lasers[1].origin_mm[2]") &&
+        CHECK_THROWS_WITH(read_calibration(path), Catch::Contains("hostile.json") && Catch::Contains("lasers[1].origin_mm[2]") &&
                                                       Catch::Contains("must be a number"));
     }
     SECTION("nesting 200,000 levels deep") {

@@ -402,8 +402,8 @@ TEST_CASE("DVL line assembler: partial lines wait for their line end, overlong l
 TEST_CASE("DVL JSON: device times outside 0..2^53 us are refused, INT64_MIN included", "[dvl][robustness]") {
     Json object = Json::parse(velocity_line());
     for (const char* key : {"time_of_transmission", "time_of_validity"}) {
-        for (const std::int64_t hostile : {std::numeric_limits<std::int64_t>::min(), std::int64_t{-1},
-                                           (std::int64_t{1} << 53) + 1, std::numeric_limits<std::int64_t>::max()}) {
+        for (const std::int64_t hostile : {std::numeric_limits<std::int64_t>::min(), std::int64_t{-1}, (std::int64_t{1} << 53) + 1,
+                                           std::numeric_limits<std::int64_t>::max()}) {
             Json line = object;
             line[key] = hostile;
             const Rejection rejection = expect_rejection(parse_json_line(line.dump() + "\n", kT0), RejectKind::BadValue);

@@ -13,8 +13,7 @@ using slv::io::JsonInputError;
 TEST_CASE("JSON input: 64 levels are read, 65 are refused without recursion", "[json][robustness]") {
     const auto nested = [](std::size_t depth) { return std::string(depth, '[') + std::string(depth, ']'); };
     CHECK_NOTHROW(slv::io::parse_json(nested(64), "ok"));
-    CHECK_THROWS_WITH(slv::io::parse_json(nested(65), "deep.json"),
-                      Catch::StartsWith("deep.json: JSON nested deeper than 64 levels"));
+    CHECK_THROWS_WITH(slv::io::parse_json(nested(65), "deep.json"), Catch::StartsWith("deep.json: JSON nested deeper than 64 levels"));
     // 200,000 levels overflowed the stack in nlohmann's recursive copy of the parsed document.
     CHECK_THROWS_AS(slv::io::parse_json(nested(200'000), "very deep"), JsonInputError);
     CHECK_THROWS_AS(slv::io::parse_ordered_json(nested(200'000), "very deep"), JsonInputError);
@@ -34,6 +33,5 @@ TEST_CASE("JSON input: files are named, missing ones too", "[json][robustness]")
         out << R"({"k": [1, 2, 3]})";
     }
     CHECK(slv::io::read_json_file(dir / "doc.json").at("k").size() == 3);
-    CHECK_THROWS_WITH(slv::io::read_json_file(dir / "absent.json"),
-                      Catch::Contains("absent.json") && Catch::Contains("cannot open"));
+    CHECK_THROWS_WITH(slv::io::read_json_file(dir / "absent.json"), Catch::Contains("absent.json") && Catch::Contains("cannot open"));
 }

@@ -359,8 +359,7 @@ TEST_CASE("point cloud: repair truncates a cut checkpoint and lowers an over-cla
     CHECK(file_text(dir / "junk.ply") == "not a cloud");
 }
 
-TEST_CASE("point cloud: a PCD header with two WIDTH lines is refused, and repair leaves no such file",
-          "[pointcloud][robustness]") {
+TEST_CASE("point cloud: a PCD header with two WIDTH lines is refused, and repair leaves no such file", "[pointcloud][robustness]") {
     TempDir dir("slv_cloud_dup");
     const auto path = dir / "dup.pcd";
     {

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <limits>
 #include <span>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "slv/calibration/calibration_file.hpp"
@@ -415,8 +415,8 @@ HostileFile many_plausible_bad_headers(std::size_t good, std::size_t bad) {
         const std::string line = "wrz," + std::to_string(i) + ",0.1,0.2,y,1.3,0.004,1e-07;0;1.4;0;1.2;0;0.2;0;1e+09,7,8,9\r\n" +
                                  std::string(1000, 'x');  // a longer payload makes re-reading visible
         file.lines.push_back(line);
-        const auto record_header = encode_record_header({static_cast<std::uint16_t>(RecordType::DvlLine), 0,
-                                                         static_cast<std::uint32_t>(line.size()), t0 + std::int64_t(i)});
+        const auto record_header = encode_record_header(
+            {static_cast<std::uint16_t>(RecordType::DvlLine), 0, static_cast<std::uint32_t>(line.size()), t0 + std::int64_t(i)});
         Crc32 crc;
         crc.update(record_header);
         crc.update({reinterpret_cast<const std::uint8_t*>(line.data()), line.size()});
@@ -434,8 +434,7 @@ HostileFile many_plausible_bad_headers(std::size_t good, std::size_t bad) {
 
 }  // namespace
 
-TEST_CASE("Resynchronisation stays linear: 1,000 plausible bad headers cost a few reads of the file",
-          "[recording][robustness]") {
+TEST_CASE("Resynchronisation stays linear: 1,000 plausible bad headers cost a few reads of the file", "[recording][robustness]") {
     const HostileFile file = many_plausible_bad_headers(3000, 1000);
     RecordingReader reader(std::span<const std::uint8_t>(file.bytes), "hostile.slvrec");
     std::vector<std::string> delivered;
@@ -463,12 +462,11 @@ TEST_CASE("An intact recording is read exactly once", "[recording][robustness]")
 
 TEST_CASE("Checking candidate records by register checkpoints agrees with the direct CRC", "[recording][robustness]") {
     const Bytes bytes = pixels(5000, 7);
-    for (const auto& [begin, end] : std::vector<std::pair<std::size_t, std::size_t>>{{0, 0}, {0, 5000}, {17, 18},
-                                                                                      {129, 4097}, {3000, 4999}}) {
+    for (const auto& [begin, end] :
+         std::vector<std::pair<std::size_t, std::size_t>>{{0, 0}, {0, 5000}, {17, 18}, {129, 4097}, {3000, 4999}}) {
         const std::uint32_t at_begin = crc32_register_update(0, std::span<const std::uint8_t>(bytes).first(begin));
         const std::uint32_t at_end = crc32_register_update(0, std::span<const std::uint8_t>(bytes).first(end));
-        CHECK(crc32_between(at_begin, at_end, end - begin) ==
-              crc32(std::span<const std::uint8_t>(bytes).subspan(begin, end - begin)));
+        CHECK(crc32_between(at_begin, at_end, end - begin) == crc32(std::span<const std::uint8_t>(bytes).subspan(begin, end - begin)));
     }
 }
 
@@ -476,8 +474,7 @@ TEST_CASE("A file of another kind is refused, not read as an empty recording", "
     slv::test::TempDir dir("slv_recording");
     slv::calibration::write_calibration(dir / "calibration.json", slv::calibration::default_calibration());
     CHECK_THROWS_WITH(RecordingReader(dir / "calibration.json"),
-                      Catch::Contains("calibration.json") && Catch::Contains("not an SLV recording") &&
-                          Catch::Contains("no header magic"));
+                      Catch::Contains("calibration.json") && Catch::Contains("not an SLV recording") && Catch::Contains("no header magic"));
 
     // A sidecar where a recording belongs (and the reverse): the file header's kind tells them apart.
     {
@@ -525,17 +522,15 @@ TEST_CASE("An End record with a short payload is damage, and the records around 
     CHECK_FALSE(result.complete);
 }
 
-TEST_CASE("Metadata nested 200,000 levels deep is refused with a message, not a stack overflow",
-          "[recording][robustness]") {
+TEST_CASE("Metadata nested 200,000 levels deep is refused with a message, not a stack overflow", "[recording][robustness]") {
     const std::size_t depth = 200'000;
-    const std::string text = R"({"format":"slv-recording-metadata","scene":)" + std::string(depth, '[') +
-                             std::string(depth, ']') + "}";
+    const std::string text = R"({"format":"slv-recording-metadata","scene":)" + std::string(depth, '[') + std::string(depth, ']') + "}";
     Record record;
     record.type = static_cast<std::uint16_t>(RecordType::Metadata);
     record.offset = 16;
     record.payload.assign(text.begin(), text.end());
-    CHECK_THROWS_WITH(decode_metadata(record), Catch::Contains("offset 16") && Catch::Contains("nested deeper than 64") &&
-                                                   Catch::Contains("scene"));
+    CHECK_THROWS_WITH(decode_metadata(record),
+                      Catch::Contains("offset 16") && Catch::Contains("nested deeper than 64") && Catch::Contains("scene"));
 }
 
 TEST_CASE("A frame stamped near INT64_MAX is refused before its mid-exposure is computed", "[recording][robustness]") {

@@ -236,12 +236,10 @@ TEST_CASE("scene JSON: every value is checked, the refusal names its field", "[s
 TEST_CASE("scene JSON: a pipeline of listed primitives is checked like any other", "[sim][scene][robustness]") {
     nlohmann::json scene = preset_scene_json("straight-pipe");
     auto& pipe = scene["objects"][0];
-    pipe["primitives"] = nlohmann::json::array({{{"type", "cylinder"}, {"name", "pipe0/seg0"},
-                                                 {"p0_mm", {0.0, 0.0, 37.5}}, {"p1_mm", {0.0, 0.0, 37.5}},
-                                                 {"radius_mm", 37.5}}});
+    pipe["primitives"] = nlohmann::json::array(
+        {{{"type", "cylinder"}, {"name", "pipe0/seg0"}, {"p0_mm", {0.0, 0.0, 37.5}}, {"p1_mm", {0.0, 0.0, 37.5}}, {"radius_mm", 37.5}}});
     CHECK_THROWS_WITH(scene_from_json(scene), Catch::Contains("'objects[0].primitives[0].p1_mm'"));
     pipe["primitives"][0]["p1_mm"] = {700.0, 0.0, 37.5};
     pipe["axis_vertices_mm"] = nlohmann::json::array({{0.0, 0.0, 37.5}});
-    CHECK_THROWS_WITH(scene_from_json(scene), Catch::Contains("'objects[0].axis_vertices_mm'") &&
-                                                  Catch::Contains("at least two vertices"));
+    CHECK_THROWS_WITH(scene_from_json(scene), Catch::Contains("'objects[0].axis_vertices_mm'") && Catch::Contains("at least two vertices"));
 }

@@ -132,8 +132,10 @@ TEST_CASE("survey: a pipeline of listed primitives needs a two-vertex axis to be
     test::TempDir dir;
     nlohmann::json scene = sim::scene::preset_scene_json("straight-pipe");
     auto& pipe = scene["objects"][0];
-    pipe["primitives"] = nlohmann::json::array({{{"type", "cylinder"}, {"name", "pipe0/seg0"},
-                                                 {"p0_mm", {-700.0, 0.0, 37.5}}, {"p1_mm", {700.0, 0.0, 37.5}},
+    pipe["primitives"] = nlohmann::json::array({{{"type", "cylinder"},
+                                                 {"name", "pipe0/seg0"},
+                                                 {"p0_mm", {-700.0, 0.0, 37.5}},
+                                                 {"p1_mm", {700.0, 0.0, 37.5}},
                                                  {"radius_mm", 37.5}}});
     pipe["axis_vertices_mm"] = nlohmann::json::array({{0.0, 0.0, 37.5}});  // one vertex: no leg to follow
     {

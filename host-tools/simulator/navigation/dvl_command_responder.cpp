@@ -90,8 +90,7 @@ std::string DvlCommandResponder::respondToJson(std::string_view line)
     } catch (const io::JsonInputError&) {
         return dumpLikeDvl(response("", format, "malformed request"));
     }
-    if (!request.is_object() || !request.contains("command") ||
-        !request["command"].is_string()) {
+    if (!request.is_object() || !request.contains("command") || !request["command"].is_string()) {
         return dumpLikeDvl(response("", format, "malformed request"));
     }
     const std::string command = request["command"].get<std::string>();

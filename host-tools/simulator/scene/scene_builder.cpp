@@ -49,8 +49,8 @@ std::vector<Eigen::Vector3d> axis_of(const json& o, const std::string& path) {
 }
 
 // One primitive listed explicitly (the reference frames' "primitives").
-void add_listed_primitive(Scene& scene, const json& p, const std::string& path, const std::string& object,
-                          const std::string& object_type, double default_albedo) {
+void add_listed_primitive(Scene& scene, const json& p, const std::string& path, const std::string& object, const std::string& object_type,
+                          double default_albedo) {
     f::require_object(p, path);
     const std::string type = f::text(p, "type", path);
     SurfaceLabel label{f::text(p, "name", path), object, object_type};
@@ -60,8 +60,8 @@ void add_listed_primitive(Scene& scene, const json& p, const std::string& path, 
         if ((p1 - p0).norm() < 1e-6) f::refuse(f::join(path, "p1_mm"), "equals p0_mm (a cylinder of zero length)");
         add(scene, std::make_unique<Cylinder>(p0, p1, f::positive(p, "radius_mm", path)), label, albedo);
     } else if (type == "disc") {
-        add(scene, std::make_unique<Disc>(f::point(p, "centre_mm", path), f::direction(p, "normal", path),
-                                          f::positive(p, "radius_mm", path)),
+        add(scene,
+            std::make_unique<Disc>(f::point(p, "centre_mm", path), f::direction(p, "normal", path), f::positive(p, "radius_mm", path)),
             label, albedo);
     } else if (type == "box") {
         const json& rows = f::array(p, "axes", path);
@@ -77,8 +77,7 @@ void add_listed_primitive(Scene& scene, const json& p, const std::string& path, 
         if (!(half.minCoeff() > 0.0)) f::refuse(f::join(path, "half_extents_mm"), "must be three positive numbers");
         add(scene, std::make_unique<Box>(f::point(p, "centre_mm", path), axes, half), label, albedo);
     } else if (type == "sphere") {
-        add(scene, std::make_unique<Sphere>(f::point(p, "centre_mm", path), f::positive(p, "radius_mm", path)), label,
-            albedo);
+        add(scene, std::make_unique<Sphere>(f::point(p, "centre_mm", path), f::positive(p, "radius_mm", path)), label, albedo);
     } else {
         f::refuse(f::join(path, "type"), "is '" + type + "': not a primitive type (cylinder, disc, box, sphere)");
     }
@@ -112,9 +111,7 @@ void add_object(Scene& scene, const json& o, const std::string& path) {
         const Eigen::Vector3d bottom = f::point(o, "centre_bottom_mm", path);
         const Eigen::Vector3d centre = bottom + Eigen::Vector3d(0, 0, 0.5 * (size.z() - sunk));
         const Eigen::Vector3d half(0.5 * size.x(), 0.5 * size.y(), 0.5 * (size.z() + sunk));
-        add(scene,
-            std::make_unique<Box>(centre, yaw_axes(f::number_or(o, "yaw_deg", path, 0.0, -kMaxAngleDeg, kMaxAngleDeg)),
-                                  half),
+        add(scene, std::make_unique<Box>(centre, yaw_axes(f::number_or(o, "yaw_deg", path, 0.0, -kMaxAngleDeg, kMaxAngleDeg)), half),
             SurfaceLabel{name + "/box", name, object_type}, albedo);
     } else if (type == "sphere") {
         add(scene, std::make_unique<Sphere>(f::point(o, "centre_mm", path), f::positive(o, "radius_mm", path)),
@@ -123,8 +120,7 @@ void add_object(Scene& scene, const json& o, const std::string& path) {
         const double outer = f::positive_or(o, "outer_radius_mm", path, 60.0);
         const double inner = f::positive_or(o, "inner_radius_mm", path, 22.0);
         if (inner >= outer) f::refuse(f::join(path, "inner_radius_mm"), "must be smaller than outer_radius_mm");
-        add_starfish(scene, name, f::point(o, "centre_bottom_mm", path), outer, inner,
-                     f::positive_or(o, "centre_height_mm", path, 14.0),
+        add_starfish(scene, name, f::point(o, "centre_bottom_mm", path), outer, inner, f::positive_or(o, "centre_height_mm", path, 14.0),
                      f::number_or(o, "tip_height_mm", path, 4.0, 0.0, fields::kMaxLengthMm),
                      f::number_or(o, "yaw_deg", path, 0.0, -kMaxAngleDeg, kMaxAngleDeg), albedo);
     } else {

@@ -66,8 +66,7 @@ double number(const nlohmann::json& parent, const std::string& key, const std::s
     return in_range(required(parent, key, path), join(path, key), min, max);
 }
 
-double number_or(const nlohmann::json& parent, const std::string& key, const std::string& path, double fallback,
-                 double min, double max) {
+double number_or(const nlohmann::json& parent, const std::string& key, const std::string& path, double fallback, double min, double max) {
     return parent.contains(key) ? number(parent, key, path, min, max) : fallback;
 }
 
@@ -87,8 +86,7 @@ std::string text(const nlohmann::json& parent, const std::string& key, const std
     return v.get<std::string>();
 }
 
-std::string text_or(const nlohmann::json& parent, const std::string& key, const std::string& path,
-                    const std::string& fallback) {
+std::string text_or(const nlohmann::json& parent, const std::string& key, const std::string& path, const std::string& fallback) {
     return parent.contains(key) ? text(parent, key, path) : fallback;
 }
 
@@ -99,8 +97,7 @@ bool flag_or(const nlohmann::json& parent, const std::string& key, const std::st
     return v.get<bool>();
 }
 
-std::uint64_t count_or(const nlohmann::json& parent, const std::string& key, const std::string& path,
-                       std::uint64_t fallback) {
+std::uint64_t count_or(const nlohmann::json& parent, const std::string& key, const std::string& path, std::uint64_t fallback) {
     if (!parent.contains(key)) return fallback;
     const nlohmann::json& v = parent.at(key);
     if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0)) {
@@ -126,8 +123,7 @@ Eigen::Vector3d direction(const nlohmann::json& parent, const std::string& key, 
     return d;
 }
 
-std::vector<double> numbers_or(const nlohmann::json& parent, const std::string& key, const std::string& path,
-                               double min, double max) {
+std::vector<double> numbers_or(const nlohmann::json& parent, const std::string& key, const std::string& path, double min, double max) {
     if (!parent.contains(key)) return {};
     const nlohmann::json& v = array(parent, key, path);
     std::vector<double> out;

@@ -39,7 +39,8 @@ SurveyPath survey_path(const json& scene) {
             for (const Eigen::Vector3d& v : scene::pipeline_axis_vertices(object, where)) path.points_m.push_back(v / 1000.0);
             if (!object.contains("radius_mm") || !object.at("radius_mm").is_number() ||
                 !(object.at("radius_mm").get<double>() > 0.0 && object.at("radius_mm").get<double>() <= 1e8)) {
-                throw std::runtime_error("scene: field '" + where + ".radius_mm' must be a positive number: the survey "
+                throw std::runtime_error("scene: field '" + where +
+                                         ".radius_mm' must be a positive number: the survey "
                                          "keeps its distance from the pipe's top (docs/scene-format.md)");
             }
             path.top_above_points_m = object.at("radius_mm").get<double>() / 1000.0;

@@ -475,15 +475,13 @@ void write_calibration(const std::filesystem::path& path, const SensorCalibratio
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     if (!out) {
         const int error = errno;
-        throw std::runtime_error("sensor calibration: cannot write " + path.string() + ": " +
-                                 io::stream_failure_reason(out, error));
+        throw std::runtime_error("sensor calibration: cannot write " + path.string() + ": " + io::stream_failure_reason(out, error));
     }
     out << ordered_document(cal).dump(2) << '\n';
     out.close();
     if (!out) {
         const int error = errno;
-        throw std::runtime_error("sensor calibration: writing " + path.string() + " failed: " +
-                                 io::stream_failure_reason(out, error));
+        throw std::runtime_error("sensor calibration: writing " + path.string() + " failed: " + io::stream_failure_reason(out, error));
     }
 }
 

@@ -95,8 +95,8 @@ namespace {
 // out-of-range double is undefined and printed nonsense such as "-2147483648 mm").
 std::uint16_t setting_u16(double value, const char* setting, const char* fields) {
     if (!std::isfinite(value) || value < 0.0 || value > 65535.0) {
-        throw std::invalid_argument(std::string("stripe extraction: the calibration gives ") + setting + " = " +
-                                    std::to_string(value) + ", outside 0..65535; check the calibration's " + fields);
+        throw std::invalid_argument(std::string("stripe extraction: the calibration gives ") + setting + " = " + std::to_string(value) +
+                                    ", outside 0..65535; check the calibration's " + fields);
     }
     return static_cast<std::uint16_t>(value);
 }

@@ -83,8 +83,7 @@ Json parse_bounded(std::string_view text, const std::string& what, int max_depth
                              " is refused (no document of this format nests so deep; the file is damaged or not one "
                              "of ours)");
     } catch (const typename Json::out_of_range& e) {
-        throw JsonInputError(what + ": a number" + at() + " is beyond the range of a double: " + e.what() +
-                             "; write a finite number");
+        throw JsonInputError(what + ": a number" + at() + " is beyond the range of a double: " + e.what() + "; write a finite number");
     } catch (const typename Json::exception& e) {
         throw JsonInputError(what + ": not valid JSON" + at() + ": " + e.what());
     }

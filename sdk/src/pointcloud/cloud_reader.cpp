@@ -31,9 +31,8 @@ CloudFileInfo inspect(std::ifstream& in, const std::filesystem::path& path) {
     const std::uint64_t data = size >= info.header.header_bytes ? size - info.header.header_bytes : 0;
     info.stored_points = data / kCloudRecordBytes;
     // A claimed count may be any uint64: compare in points, never multiply it.
-    info.trailing_bytes = info.header.point_count <= info.stored_points
-                              ? data - info.header.point_count * std::uint64_t{kCloudRecordBytes}
-                              : 0;
+    info.trailing_bytes =
+        info.header.point_count <= info.stored_points ? data - info.header.point_count * std::uint64_t{kCloudRecordBytes} : 0;
     return info;
 }
 
@@ -138,8 +137,7 @@ CloudRepair repair_cloud_file(const std::filesystem::path& path) {
             // The rewritten header must claim exactly the points kept, as every reader sees it.
             const CloudHeader rewritten = parse_cloud_header(header, path.string());
             if (rewritten.point_count != repair.points_after || rewritten.counts_differ) {
-                throw std::runtime_error("point cloud: repairing '" + path.string() +
-                                         "': the rewritten header would not claim the " +
+                throw std::runtime_error("point cloud: repairing '" + path.string() + "': the rewritten header would not claim the " +
                                          std::to_string(repair.points_after) + " points kept; the file is unchanged");
             }
             if (::pwrite(fd, header.data(), header.size(), 0) != static_cast<ssize_t>(header.size())) {

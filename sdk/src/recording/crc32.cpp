@@ -30,8 +30,8 @@ constexpr std::uint32_t multiply_mod(std::uint32_t a, std::uint32_t b) {
 
 // x^(8 n) modulo the polynomial: what feeding n zero bytes multiplies the register by.
 std::uint32_t zero_bytes_factor(std::uint64_t n) {
-    std::uint32_t factor = 1u << 31;           // x^0
-    std::uint32_t square = 1u << 23;           // x^8: one byte
+    std::uint32_t factor = 1u << 31;  // x^0
+    std::uint32_t square = 1u << 23;  // x^8: one byte
     for (; n != 0; n >>= 1) {
         if ((n & 1u) != 0) factor = multiply_mod(factor, square);
         square = multiply_mod(square, square);

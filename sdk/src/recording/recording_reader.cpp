@@ -63,8 +63,7 @@ void RecordingReader::open(std::optional<FileKind> expected) {
                                      ": this build reads version " + std::to_string(kFormatVersion));
         }
         const std::uint16_t kind = get_u16(header.data() + 10);
-        if (kind != static_cast<std::uint16_t>(FileKind::Recording) &&
-            kind != static_cast<std::uint16_t>(FileKind::GroundTruth)) {
+        if (kind != static_cast<std::uint16_t>(FileKind::Recording) && kind != static_cast<std::uint16_t>(FileKind::GroundTruth)) {
             throw std::runtime_error("recording: " + name_ + " names the file kind " + std::to_string(kind) +
                                      ", which this build does not know (1 = recording, 2 = ground-truth sidecar)");
         }
@@ -75,20 +74,21 @@ void RecordingReader::open(std::optional<FileKind> expected) {
         // A cut inside the file header, or a damaged magic with records after it, is a damaged
         // recording; bytes with neither are some other file, and an empty result would hide that.
         const std::size_t magic_bytes = std::min(got, kFileMagic.size());
-        const bool magic_so_far = std::equal(kFileMagic.begin(), kFileMagic.begin() + static_cast<std::ptrdiff_t>(magic_bytes),
-                                             header.begin());
+        const bool magic_so_far =
+            std::equal(kFileMagic.begin(), kFileMagic.begin() + static_cast<std::ptrdiff_t>(magic_bytes), header.begin());
         if (position_ >= size_ && !magic_so_far) {
-            throw std::runtime_error("recording: " + name_ + " is not an SLV recording: no header magic (\"SLVREC\") and "
-                                     "no valid record in its " + std::to_string(size_) +
+            throw std::runtime_error("recording: " + name_ +
+                                     " is not an SLV recording: no header magic (\"SLVREC\") and "
+                                     "no valid record in its " +
+                                     std::to_string(size_) +
                                      " bytes; give a .slvrec recording (or a .slvgt sidecar where one is asked for)");
         }
     }
     if (expected && has_file_header_ && kind_ != *expected) {
-        throw std::runtime_error(
-            "recording: " + name_ +
-            (kind_ == FileKind::GroundTruth
-                 ? " is a ground-truth sidecar (file kind 2), not a recording: give the .slvrec file beside it"
-                 : " is a recording (file kind 1), not a ground-truth sidecar: give the .slvgt file beside it"));
+        throw std::runtime_error("recording: " + name_ +
+                                 (kind_ == FileKind::GroundTruth
+                                      ? " is a ground-truth sidecar (file kind 2), not a recording: give the .slvrec file beside it"
+                                      : " is a recording (file kind 1), not a ground-truth sidecar: give the .slvgt file beside it"));
     }
 }
 
@@ -240,8 +240,7 @@ std::optional<Record> RecordingReader::next() {
             // its CRC from the register at both ends, its payload read only if that CRC is right.
             advance_pass(payload_end);
             read_ok = pass_end_ >= payload_end && read_at(payload_end, trailer.data(), trailer.size()) == trailer.size();
-            crc_ok = read_ok && crc32_between(register_at(at), register_at(payload_end), payload_end - at) ==
-                                    get_u32(trailer.data());
+            crc_ok = read_ok && crc32_between(register_at(at), register_at(payload_end), payload_end - at) == get_u32(trailer.data());
             if (crc_ok) {
                 record.payload.resize(header.length);
                 read_ok = read_at(at + kRecordHeaderSize, record.payload.data(), header.length) == header.length;

@@ -35,8 +35,8 @@ void RecordingWriter::write_bytes(std::span<const std::uint8_t> bytes) {
     out_.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     if (!out_) {
         const int error = errno;
-        throw std::runtime_error("recording: writing " + path_.string() + " failed at byte " + std::to_string(offset_) +
-                                 ": " + io::stream_failure_reason(out_, error));
+        throw std::runtime_error("recording: writing " + path_.string() + " failed at byte " + std::to_string(offset_) + ": " +
+                                 io::stream_failure_reason(out_, error));
     }
     offset_ += bytes.size();
 }
@@ -120,8 +120,8 @@ void RecordingWriter::finish(std::int64_t timestamp_us) {
     out_.close();
     if (!out_) {
         const int error = errno;
-        throw std::runtime_error("recording: closing " + path_.string() + " failed (its last bytes may be lost): " +
-                                 io::stream_failure_reason(out_, error));
+        throw std::runtime_error("recording: closing " + path_.string() +
+                                 " failed (its last bytes may be lost): " + io::stream_failure_reason(out_, error));
     }
 }
 

@@ -32,8 +32,8 @@ void check_triangulable(const ExactSheetModel& exact, const SheetTableSettings& 
             }
         if (seen < kMinSeenNodes) {
             // The depths as doubles: a cast of a non-finite or huge one to int would print nonsense.
-            throw std::invalid_argument("triangulation: laser " + std::to_string(laser + 1) + "'s sheet is not seen by the camera between " +
-                                        std::to_string(range.min_depth_mm) + " and " +
+            throw std::invalid_argument("triangulation: laser " + std::to_string(laser + 1) +
+                                        "'s sheet is not seen by the camera between " + std::to_string(range.min_depth_mm) + " and " +
                                         std::to_string(range.max_depth_mm) + " mm: check " + laser_field(laser) +
                                         " (origin_mm, central_dir, fan_dir) against the camera");
         }

@@ -28,8 +28,7 @@ public:
 // Parses `text`; `what` names the source in the error ("scene file x.json", "record at offset 16").
 [[nodiscard]] nlohmann::json parse_json(std::string_view text, const std::string& what, int max_depth = kMaxJsonDepth);
 // The same, keeping the members' order (for a reader that reports the first problem in file order).
-[[nodiscard]] nlohmann::ordered_json parse_ordered_json(std::string_view text, const std::string& what,
-                                                        int max_depth = kMaxJsonDepth);
+[[nodiscard]] nlohmann::ordered_json parse_ordered_json(std::string_view text, const std::string& what, int max_depth = kMaxJsonDepth);
 
 // Reads and parses a file (at most kMaxJsonFileBytes). Errors name the file.
 [[nodiscard]] nlohmann::json read_json_file(const std::filesystem::path& path, int max_depth = kMaxJsonDepth);

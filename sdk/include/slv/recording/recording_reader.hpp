@@ -20,12 +20,12 @@
 namespace slv::recording {
 
 enum class DamageKind {
-    MissingFileHeader,    // the file does not start with a recording's header
-    Garbage,              // bytes that are no record (no sync word, or the header's CRC fails)
-    LengthTooLarge,       // a header claims a payload above kMaxPayloadBytes
-    TruncatedRecord,      // the file ends (or was cut) inside a record
-    PayloadCrcMismatch,   // the record's CRC does not match its bytes
-    MalformedEnd,         // an End record (CRC intact) whose payload is shorter than its 40 bytes
+    MissingFileHeader,   // the file does not start with a recording's header
+    Garbage,             // bytes that are no record (no sync word, or the header's CRC fails)
+    LengthTooLarge,      // a header claims a payload above kMaxPayloadBytes
+    TruncatedRecord,     // the file ends (or was cut) inside a record
+    PayloadCrcMismatch,  // the record's CRC does not match its bytes
+    MalformedEnd,        // an End record (CRC intact) whose payload is shorter than its 40 bytes
 };
 
 [[nodiscard]] const char* to_string(DamageKind kind);
@@ -47,8 +47,7 @@ public:
     explicit RecordingReader(const std::filesystem::path& path, std::optional<FileKind> expected = std::nullopt);
     // The same on bytes in memory (fuzzing, tests); `bytes` must outlive the reader, `name` stands
     // for the file name in messages.
-    RecordingReader(std::span<const std::uint8_t> bytes, std::string name,
-                    std::optional<FileKind> expected = std::nullopt);
+    RecordingReader(std::span<const std::uint8_t> bytes, std::string name, std::optional<FileKind> expected = std::nullopt);
 
     // The next intact record (End included), or empty at the end of the file.
     [[nodiscard]] std::optional<Record> next();

@@ -95,8 +95,8 @@ std::int64_t to_microseconds(double value, double us_per_unit, const char* what)
 std::int64_t device_time_field(const Json& object, const char* key) {
     const std::int64_t us = integer_field(object, key);
     if (us < 0 || us > detail::kMaxDeviceTimeUs) {
-        fail(RejectKind::BadValue, std::string("\"") + key + "\" is " + std::to_string(us) +
-                                       ": out of range (microseconds since 1970, 0..2^53)");
+        fail(RejectKind::BadValue,
+             std::string("\"") + key + "\" is " + std::to_string(us) + ": out of range (microseconds since 1970, 0..2^53)");
     }
     return us;
 }

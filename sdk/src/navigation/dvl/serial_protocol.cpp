@@ -83,8 +83,7 @@ std::int64_t to_microseconds(double value, double us_per_unit, const char* what)
 std::int64_t device_time(std::string_view text, const char* what) {
     const std::int64_t us = integer(text, what);
     if (us < 0 || us > detail::kMaxDeviceTimeUs) {
-        fail(RejectKind::BadValue, std::string(what) + " " + std::to_string(us) +
-                                       " is out of range (microseconds since 1970, 0..2^53)");
+        fail(RejectKind::BadValue, std::string(what) + " " + std::to_string(us) + " is out of range (microseconds since 1970, 0..2^53)");
     }
     return us;
 }

@@ -78,8 +78,8 @@ std::string NavigationReadReport::describe() const {
     std::snprintf(text, sizeof text,
                   "%zu DVL lines: %zu velocity, %zu dead-reckoning, %zu other, %zu rejected; %zu IMU samples "
                   "(%zu out of order, not finite or out of range dropped); %zu damaged spans; recording %s",
-                  dvl_lines, velocity_reports, dead_reckoning_reports, other_reports, rejected_lines, imu_samples,
-                  imu_out_of_order, damaged_spans, complete ? "complete" : "incomplete");
+                  dvl_lines, velocity_reports, dead_reckoning_reports, other_reports, rejected_lines, imu_samples, imu_out_of_order,
+                  damaged_spans, complete ? "complete" : "incomplete");
     std::string out = text;
     for (std::size_t k = 0; k < rejected_by_kind.size(); ++k) {
         if (rejected_by_kind[k] == 0) continue;
@@ -139,8 +139,7 @@ NavigationInput read_navigation_input(const std::filesystem::path& recording, Na
             sample.time_us = s.time_us;
             sample.specific_force_mps2 = Eigen::Vector3d(s.specific_force_mps2[0], s.specific_force_mps2[1], s.specific_force_mps2[2]);
             sample.angular_rate_rps = Eigen::Vector3d(s.angular_rate_rps[0], s.angular_rate_rps[1], s.angular_rate_rps[2]);
-            if (!time_in_range(sample.time_us) || !sample.specific_force_mps2.allFinite() ||
-                !sample.angular_rate_rps.allFinite() ||
+            if (!time_in_range(sample.time_us) || !sample.specific_force_mps2.allFinite() || !sample.angular_rate_rps.allFinite() ||
                 (!input.imu.empty() && sample.time_us <= input.imu.back().time_us)) {
                 ++r.imu_out_of_order;
                 continue;

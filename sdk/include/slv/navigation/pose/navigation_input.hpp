@@ -39,7 +39,7 @@ struct DeviceClock {
     std::int64_t offset_us = 0;  // added to device times
     std::size_t reports = 0;     // reports the estimate used
     std::int64_t median_latency_us = 0;  // median receive - device time
-    std::size_t out_of_range = 0;  // reports left out: a time beyond +-2^53 us (no difference computed)
+    std::size_t out_of_range = 0;        // reports left out: a time beyond +-2^53 us (no difference computed)
     [[nodiscard]] std::int64_t to_host_us(std::int64_t device_us) const { return device_us + offset_us; }
     [[nodiscard]] std::string describe() const;
 };
