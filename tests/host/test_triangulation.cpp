@@ -2,6 +2,7 @@
 // paper's planar model against the exact one, the lookup table and the device's compact table
 // against the direct exact solution over the whole image.
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include <catch2/catch.hpp>
@@ -195,4 +196,19 @@ TEST_CASE("triangulator: the three models give one point per column of a profile
         worst_table = std::max(worst_table, (a[i].point_cam - b[i].point_cam).norm());
     }
     CHECK(worst_table < 0.002);
+}
+
+TEST_CASE("triangulation: a depth range no int holds is printed as it is, not as -2147483648", "[triangulation][robustness]") {
+    SheetTableSettings range;
+    range.min_depth_mm = 1e12;  // no laser is seen there: the refusal prints the range
+    range.max_depth_mm = 2e12;
+    try {
+        const SensorTriangulator triangulator(slv::calibration::default_calibration(), SheetModelKind::Exact, range);
+        FAIL("accepted a range no sheet is seen in");
+    } catch (const std::invalid_argument& e) {
+        const std::string message = e.what();
+        INFO(message);
+        CHECK(message.find("-2147483648") == std::string::npos);
+        CHECK(message.find("1000000000000") != std::string::npos);
+    }
 }
