@@ -93,7 +93,7 @@ void RecordingReader::open(std::optional<FileKind> expected) {
 }
 
 std::size_t RecordingReader::read_at(std::uint64_t offset, std::uint8_t* into, std::size_t count) {
-    if (offset >= size_) return 0;
+    if (offset >= size_ || count == 0) return 0;  // (an empty payload's data() may be null)
     const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(count, size_ - offset));
     std::size_t got = n;
     if (from_memory_) {
