@@ -7,10 +7,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static slv::triangulation::CompactSheetTable table;  // large: not on the stack, as on the device
-    if (size > 0xFFFFFFFFu) {
-        return 0;
-    }
-    const auto problem = slv::triangulation::load_table(data, static_cast<unsigned>(size), table);
+    const auto problem = slv::triangulation::load_table(data, size, table);
     (void)slv::triangulation::describe(problem);
     if (problem != slv::triangulation::CompactTableProblem::None) {
         return 0;

@@ -118,23 +118,27 @@ json load_scene_json(const SurveySettings& settings) {
     if (settings.scene_file.empty()) {
         return scene::preset_scene_json(settings.preset);
     }
-    json document;
-    try {
-        document = io::read_json_file(settings.scene_file);
-    } catch (const io::JsonInputError& e) {
-        throw std::runtime_error(std::string("survey: scene file ") + e.what());
-    }
-    json scene = document.contains("scene") ? document.at("scene") : document;
-    if (!scene.contains("objects")) {
-        throw std::runtime_error("survey: " + settings.scene_file.string() + " holds no scene (no \"objects\")");
-    }
-    if (!scene.contains("name")) {
-        scene["name"] = settings.scene_file.stem().string();
-    }
-    return scene;
+    return read_scene_file(settings.scene_file);
 }
 
 }  // namespace
+
+json read_scene_file(const std::filesystem::path& path) {
+    json document;
+    try {
+        document = io::read_json_file(path);
+    } catch (const io::JsonInputError& e) {
+        throw std::runtime_error(std::string("survey: scene file ") + e.what());
+    }
+    json scene = document.is_object() && document.contains("scene") ? document.at("scene") : document;
+    if (!scene.is_object() || !scene.contains("objects")) {
+        throw std::runtime_error("survey: " + path.string() + " holds no scene (no \"objects\")");
+    }
+    if (!scene.contains("name")) {
+        scene["name"] = path.stem().string();
+    }
+    return scene;
+}
 
 SurveySummary run_survey(const SurveySettings& settings, const calibration::SensorCalibration& calibration,
                          const std::filesystem::path& output, const SurveyProgress& progress) {

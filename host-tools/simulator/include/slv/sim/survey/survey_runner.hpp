@@ -8,6 +8,8 @@
 #include <functional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "slv/calibration/calibration_file.hpp"
 
 namespace slv::sim {
@@ -39,6 +41,11 @@ struct SurveySummary {
 
 // Called after every frame with (frames done, frames planned).
 using SurveyProgress = std::function<void(int, int)>;
+
+// A scene file (a scene object, or a document holding one under "scene"; docs/scene-format.md) as
+// the survey reads it, named after the file when it has no name. Throws std::runtime_error naming
+// the file when it is no JSON, nests too deep or holds no scene; scene_from_json checks the values.
+[[nodiscard]] nlohmann::json read_scene_file(const std::filesystem::path& path);
 
 // Writes <output>.slvrec and <output>.slvgt (output without extension). Throws on a bad preset,
 // settings or an unwritable file.
