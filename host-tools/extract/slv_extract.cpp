@@ -25,6 +25,7 @@
 #include "slv/io/pgm.hpp"
 #include "slv/recording/recording_reader.hpp"
 #include "slv/stripe/extractor.hpp"
+#include "slv/tools/cli_checks.hpp"
 
 using namespace slv;
 namespace fs = std::filesystem;
@@ -168,14 +169,69 @@ void print_result(const stripe::FrameResult& r, double milliseconds) {
     }
 }
 
+// The sidecar's stripe points of one frame ("points": equal-length arrays "laser", "u", "v") as
+// rows per laser and column. The sidecar is outside data: every array is checked before it is
+// indexed, and a malformed one is refused with the file, the frame and the field named.
+TruthRows truth_rows_of(const recording::GroundTruthRecord& g, const fs::path& sidecar, int width) {
+    const std::string where = sidecar.string() + ": ground truth of frame " + std::to_string(g.frame_index) + ": ";
+    const std::string what_to_do = " (the sidecar is damaged or not slv-sim's: regenerate it, or move it away to replay without scores)";
+    if (!g.truth.is_object() || !g.truth.contains("points") || !g.truth["points"].is_object()) {
+        throw std::runtime_error(where + "no \"points\" object" + what_to_do);
+    }
+    const nlohmann::json& points = g.truth["points"];
+    for (const char* key : {"laser", "u", "v"}) {
+        if (!points.contains(key) || !points[key].is_array()) {
+            throw std::runtime_error(where + "points." + key + " is missing or not an array" + what_to_do);
+        }
+    }
+    const std::size_t count = points["laser"].size();
+    for (const char* key : {"u", "v"}) {
+        if (points[key].size() != count) {
+            throw std::runtime_error(where + "points." + key + " has " + std::to_string(points[key].size()) + " entries, points.laser " +
+                                     std::to_string(count) + what_to_do);
+        }
+    }
+    TruthRows truth;
+    for (auto& rows : truth) {
+        rows.resize(static_cast<std::size_t>(width));
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+        const nlohmann::json& laser = points["laser"][i];
+        const nlohmann::json& u = points["u"][i];
+        const nlohmann::json& v = points["v"][i];
+        if (!laser.is_number_integer() || (laser.get<int>() != 1 && laser.get<int>() != 2)) {
+            throw std::runtime_error(where + "points.laser[" + std::to_string(i) + "] is " + laser.dump() + ", not 1 or 2" + what_to_do);
+        }
+        for (const auto& [key, value] : {std::pair{"u", &u}, std::pair{"v", &v}}) {
+            if (!value->is_number() || !std::isfinite(value->get<double>())) {
+                throw std::runtime_error(where + "points." + key + "[" + std::to_string(i) + "] is " + value->dump() +
+                                         ", not a finite number" + what_to_do);
+            }
+        }
+        const long column = std::lround(u.get<double>());
+        if (column >= 0 && column < width) {
+            truth[static_cast<std::size_t>(laser.get<int>() - 1)][static_cast<std::size_t>(column)].push_back(v.get<double>());
+        }
+    }
+    return truth;
+}
+
 // Replays a recording: extracts every frame and, if the ground-truth sidecar is beside it, scores
 // the centres against it. Prints a summary (statuses, columns found, RMS error).
 int replay(const fs::path& recording_path, double seabed_hint_mm) {
     recording::RecordingReader reader(recording_path);
+    if (reader.has_file_header() && reader.kind() == recording::FileKind::GroundTruth) {
+        throw std::runtime_error(recording_path.string() + " is a ground-truth sidecar, not a recording: give the .slvrec beside it");
+    }
     std::optional<recording::RecordingReader> truth_reader;
     const fs::path truth_path = fs::path(recording_path).replace_extension(".slvgt");
     if (fs::exists(truth_path)) {
         truth_reader.emplace(truth_path);
+        if (truth_reader->kind() != recording::FileKind::GroundTruth) {
+            throw std::runtime_error(
+                truth_path.string() +
+                " is not a ground-truth sidecar (its file header does not say so): move it away or regenerate it with slv-sim");
+        }
     }
     std::unique_ptr<extraction::SensorExtractor> extractor;
     std::optional<recording::RecordingMetadata> metadata;
@@ -216,24 +272,20 @@ int replay(const fs::path& recording_path, double seabed_hint_mm) {
             if (g.frame_index != frame.frame_index) {
                 continue;
             }
-            TruthRows truth;
-            for (auto& rows : truth) {
-                rows.resize(frame.width);
-            }
-            const auto& points = g.truth.at("points");
-            for (std::size_t i = 0; i < points.at("u").size(); ++i) {
-                const long column = std::lround(points["u"][i].get<double>());
-                const int laser = points["laser"][i].get<int>();
-                if (column >= 0 && column < frame.width && (laser == 1 || laser == 2)) {
-                    truth[static_cast<std::size_t>(laser - 1)][static_cast<std::size_t>(column)].push_back(
-                        points["v"][i].get<double>());
-                }
-            }
+            const TruthRows truth = truth_rows_of(g, truth_path, frame.width);
             for (std::size_t laser = 0; laser < 2; ++laser) {
                 total.add(evaluation::score_stripe(r.stripes[laser], truth[laser]));
             }
             break;
         }
+    }
+    if (frames == 0) {
+        // Nothing to show: a calibration or a sidecar given as a recording, or a recording
+        // damaged before its first frame. Exit non-zero, not a report of zeros.
+        std::string why = metadata ? "it has metadata but no frame" : "it has no metadata and no frame";
+        if (!reader.has_file_header()) why += ", and no recording header";
+        throw std::runtime_error(recording_path.string() + ": no frame could be read (" + why +
+                                 "): check it is a recording (.slvrec) from slv-sim or the sensor, not a calibration or a .slvgt sidecar");
     }
     std::printf("%s: %d frames, %d with the four pipe features\n", recording_path.c_str(), frames, features);
     for (const auto& [status, count] : statuses) {
@@ -260,15 +312,16 @@ int main(int argc, char** argv) {
     std::string calibration;
     double seabed_hint = 0.0;
     std::string reference = SLV_DEFAULT_REFERENCE_DIR;
-    app.add_option("frames", frames, "PGM frames (8-bit, P5); without any, the reference frames are used");
-    app.add_option("-c,--calibration", calibration, "sensor calibration JSON (needed with frames)");
+    app.add_option("frames", frames, "PGM frames (8-bit, P5); without any, the reference frames are used")->check(tools::input_file());
+    app.add_option("-c,--calibration", calibration, "sensor calibration JSON (needed with frames)")->check(tools::input_file());
     app.add_option("--seabed-hint", seabed_hint,
                    "camera to seabed along the optical axis, mm (e.g. from the DVL): only decides frames whose stripes fit "
                    "either laser; the extraction needs no working distance")
-        ->check(CLI::Range(50.0, 5000.0));
-    app.add_option("--reference", reference, "folder with the reference material (holds frames/)");
+        ->check(tools::finite_in(50.0, 5000.0));
+    app.add_option("--reference", reference, "folder with the reference material (holds frames/)")->check(CLI::ExistingDirectory);
     std::string recording_path;
-    app.add_option("-r,--recording", recording_path, "replay a recording (.slvrec), scored against its .slvgt if present");
+    app.add_option("-r,--recording", recording_path, "replay a recording (.slvrec), scored against its .slvgt if present")
+        ->check(tools::input_file());
     CLI11_PARSE(app, argc, argv);
 
     try {
