@@ -3,7 +3,6 @@
 // default), camera -> vehicle -> world with the vehicle's pose at the frame's exposure.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -17,6 +16,8 @@
 #include "slv/recording/recording_reader.hpp"
 #include "slv/pointcloud/cloud_writer.hpp"
 #include "slv/reconstruction/recording_cloud.hpp"
+#include "slv/tools/cli_checks.hpp"
+#include "slv/tools/output_file.hpp"
 #include "slv/tools/progress_bar.hpp"
 
 namespace fs = std::filesystem;
@@ -77,20 +78,31 @@ int main(int argc, char** argv) {
     bool quiet = false;
     std::string pose = "auto";
     bool no_anchor = false;
-    app.add_option("recording", recording, "the recording (.slvrec); its .slvgt beside it gives the poses")->required();
-    app.add_option("-o,--output", outputs, "cloud file(s): .ply and/or .pcd (repeat -o for both)")->required();
-    app.add_option("-m,--model", model, "sheet model: table (exact, tabulated), exact (solved per point), planar (the paper's)");
-    app.add_option("-c,--calibration", calibration_path, "calibration file overriding the recording's");
-    app.add_option("--report", report_path, "write the report as JSON to this file");
-    app.add_option("--checkpoint-every", checkpoint_every, "points between checkpoints (a killed run keeps every checkpointed point)");
+    app.add_option("recording", recording, "the recording (.slvrec); its .slvgt beside it gives the poses")
+        ->required()
+        ->check(tools::input_file());
+    app.add_option("-o,--output", outputs, "cloud file(s): .ply and/or .pcd (repeat -o for both)")->required()->check(tools::output_file());
+    app.add_option("-m,--model", model, "sheet model: table (exact, tabulated), exact (solved per point), planar (the paper's)")
+        ->check(CLI::IsMember({"table", "exact", "planar"}));
+    app.add_option("-c,--calibration", calibration_path, "calibration file overriding the recording's")->check(tools::input_file());
+    app.add_option("--report", report_path, "write the report as JSON to this file")->check(tools::output_file());
+    app.add_option("--checkpoint-every", checkpoint_every, "points between checkpoints (a killed run keeps every checkpointed point)")
+        ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40));
     app.add_option("-p,--pose", pose,
                    "vehicle poses: truth (the .slvgt sidecar), dr (the DVL's dead reckoning, interpolated), fused (DVL + IMU); "
-                   "auto: truth when the sidecar is there, else fused");
+                   "auto: truth when the sidecar is there, else fused")
+        ->check(CLI::IsMember({"truth", "dr", "fused", "auto"}));
     app.add_flag("--no-anchor", no_anchor,
                  "dr/fused: keep the DVL's own local frame instead of tying it to the first frame's true pose");
     app.add_flag("-q,--quiet", quiet, "no progress bar");
     CLI11_PARSE(app, argc, argv);
     try {
+        {
+            const recording::RecordingReader check(recording);
+            if (check.has_file_header() && check.kind() == recording::FileKind::GroundTruth) {
+                throw std::runtime_error(recording + " is a ground-truth sidecar, not a recording: give the .slvrec beside it");
+            }
+        }
         reconstruction::CloudJobSettings settings;
         settings.model = model_from_name(model);
         if (!calibration_path.empty()) settings.calibration = calibration::read_calibration(calibration_path);
@@ -149,8 +161,17 @@ int main(int argc, char** argv) {
         for (const auto& d : report.damage) std::printf("  damage: %s\n", d.c_str());
         if (!report.recording_complete) std::printf("  the recording is incomplete (cut short or damaged): the cloud holds what it had\n");
         for (const auto& out : outputs) std::printf("  wrote %s\n", out.c_str());
-        if (!report_path.empty()) {
-            std::ofstream(report_path) << report_json(report, recording, outputs).dump(2) << "\n";
+        if (!report_path.empty()) tools::write_text_file(report_path, report_json(report, recording, outputs).dump(2) + "\n");
+        // Nothing to show is a failure, not an empty result: most often a file of the wrong kind.
+        if (report.frames == 0) {
+            throw std::runtime_error(recording +
+                                     ": no frame could be read: check it is a recording (.slvrec) from slv-sim or the "
+                                     "sensor, not a calibration or a .slvgt sidecar");
+        }
+        if (report.points == 0) {
+            throw std::runtime_error(recording + ": " + std::to_string(report.frames) +
+                                     " frames gave no point, the cloud is empty: check the frame statuses above, the calibration "
+                                     "and that the poses (--pose) cover the frames");
         }
         return 0;
     } catch (const std::exception& e) {
