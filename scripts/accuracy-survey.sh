@@ -16,17 +16,20 @@ render starfish --preset starfish --speed 0.02
 render straight --preset straight-pipe
 render curved --preset curved-pipe
 render spatial --preset spatial-pipe
+# slv-evaluate exits 3 when a measure could not be computed (it says which): part of the table
+# ("no fit"), not a reason to stop.
+evaluate() { "$bin/evaluation/slv-evaluate" "$@" || [ "$?" -eq 3 ]; }
 for name in plate starfish straight curved spatial; do
   for model in table exact planar; do
     "$bin/cloud/slv-cloud" -q "$out/$name.slvrec" -m "$model" -p truth -o "$out/${name}_$model.ply" > /dev/null
     echo "== $name, $model model, true poses"
-    "$bin/evaluation/slv-evaluate" "$out/${name}_$model.ply" -r "$out/$name.slvrec" --json "$out/${name}_$model.json" | tail -n +2
+    evaluate "$out/${name}_$model.ply" -r "$out/$name.slvrec" --json "$out/${name}_$model.json" | tail -n +2
   done
 done
 for name in straight curved spatial; do
   for pose in dr fused; do
     "$bin/cloud/slv-cloud" -q "$out/$name.slvrec" -m table -p "$pose" -o "$out/${name}_$pose.ply" > /dev/null
     echo "== $name, table model, $pose poses (tied to the first frame's true pose)"
-    "$bin/evaluation/slv-evaluate" "$out/${name}_$pose.ply" -r "$out/$name.slvrec" --json "$out/${name}_$pose.json" | tail -n +2
+    evaluate "$out/${name}_$pose.ply" -r "$out/$name.slvrec" --json "$out/${name}_$pose.json" | tail -n +2
   done
 done

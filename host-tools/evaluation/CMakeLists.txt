@@ -9,5 +9,5 @@ target_include_directories(slv_cloud_metrics SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(slv_cloud_metrics PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(slv_cloud_metrics PUBLIC slv_simulator slv_sdk nlohmann_json::nlohmann_json PRIVATE ${PCL_LIBRARIES} slv_warnings)
 add_executable(slv-evaluate slv_evaluate.cpp)
-target_link_libraries(slv-evaluate PRIVATE slv_cloud_metrics slv_sdk CLI11::CLI11 slv_warnings)
+target_link_libraries(slv-evaluate PRIVATE slv_cloud_metrics slv_sdk slv_tools_common CLI11::CLI11 slv_warnings)
 set_source_files_properties(cloud_metrics.cpp PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds")  # in PCL/Eigen code inlined here

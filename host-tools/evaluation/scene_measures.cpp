@@ -67,6 +67,7 @@ json measure_plate(const json& o, const std::vector<Eigen::Vector3d>& points, co
     for (const auto& p : on_plate)
         if (std::abs(plane->normal.dot(p) + plane->offset) < 1.0) top.push_back(p);
     top = remove_isolated(top, 2.0, 8);
+    if (top.empty()) return out.update({{"error", "no points on the plate's top face: edge lengths not computed"}}), out;
     std::vector<Eigen::Vector2d> in_plane;
     for (const auto& p : top) in_plane.emplace_back(p.dot(e1), p.dot(e2));
     const Rectangle r = min_area_rectangle(in_plane);
@@ -194,6 +195,10 @@ json measure_starfish(const json& o, const sim::scene::Scene& scene, const std::
     std::vector<Eigen::Vector3d> on_body;
     for (const auto& p : points)
         if ((p.head<2>() - bottom.head<2>()).norm() < outer + 5.0 && height_above(*seabed, p) > 1.0) on_body.push_back(p);
+    // ICP needs 10 points; with fewer its errors would read as zeros.
+    if (on_body.size() < 10) {
+        return out.update({{"error", "too few points on the starfish (" + std::to_string(on_body.size()) + ", ICP needs 10)"}}), out;
+    }
     const SurfaceSamples surface = sample_mesh(*mesh, 25.0);
     const IcpResult icp = icp_to_surface(on_body, surface);
     out.update({{"points", on_body.size()},
@@ -234,6 +239,7 @@ json measure_pipeline(const json& o, const std::vector<Eigen::Vector3d>& points)
         legs.push_back({v[k] + cut[k] * d, v[k + 1] - cut[k + 1] * d});
     }
     json stations = json::array(), leg_fits = json::array();
+    json not_computed = json::array();  // {"measure", "reason"} of each measure that could not be computed
     std::vector<double> diameter_errors;
     std::vector<Eigen::Vector3d> leg_axes;
     for (std::size_t k = 0; k < legs.size(); ++k) {
@@ -285,11 +291,21 @@ json measure_pipeline(const json& o, const std::vector<Eigen::Vector3d>& points)
                                 {"axis_angle_to_truth_deg", std::acos(std::clamp(axis.dot(u), -1.0, 1.0)) * 180.0 / M_PI}});
         } else {
             leg_axes.emplace_back(Eigen::Vector3d::Zero());
+            const std::string why = "no cylinder could be fitted to the leg's " + std::to_string(leg_points.size()) + " points";
+            const double true_rise = (v[k + 1] - v[k]).z();
+            leg_fits.push_back(
+                {{"leg", k}, {"points", leg_points.size()}, {"rise_mm", nullptr}, {"true_rise_mm", true_rise}, {"not_computed", why}});
+            if (std::abs(true_rise) > 1.0) not_computed.push_back({{"measure", "leg " + std::to_string(k) + " rise"}, {"reason", why}});
         }
     }
     json bends = json::array();
     for (std::size_t k = 0; k + 1 < legs.size(); ++k) {
-        if (leg_axes[k].isZero() || leg_axes[k + 1].isZero()) continue;
+        if (leg_axes[k].isZero() || leg_axes[k + 1].isZero()) {
+            const std::string why = "leg " + std::to_string(leg_axes[k].isZero() ? k : k + 1) + " could not be fitted";
+            bends.push_back({{"vertex", k + 1}, {"measured_angle_deg", nullptr}, {"not_computed", why}});
+            not_computed.push_back({{"measure", "bend at vertex " + std::to_string(k + 1)}, {"reason", why}});
+            continue;
+        }
         const Eigen::Vector3d a = (v[k + 1] - v[k]).normalized(), b = (v[k + 2] - v[k + 1]).normalized();
         const double truth = std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180.0 / M_PI;
         const double measured = std::acos(std::clamp(leg_axes[k].dot(leg_axes[k + 1]), -1.0, 1.0)) * 180.0 / M_PI;
@@ -300,9 +316,16 @@ json measure_pipeline(const json& o, const std::vector<Eigen::Vector3d>& points)
         mean_abs += std::abs(e);
         worst = std::max(worst, std::abs(e));
     }
-    if (!diameter_errors.empty()) mean_abs /= static_cast<double>(diameter_errors.size());
-    out.update({{"stations", stations}, {"station_count", diameter_errors.size()}, {"diameter_error_mean_abs_mm", mean_abs},
-                {"diameter_error_max_abs_mm", worst}, {"legs", leg_fits}, {"bends", bends}});
+    out.update({{"stations", stations}, {"station_count", diameter_errors.size()}, {"legs", leg_fits}, {"bends", bends}});
+    if (diameter_errors.empty()) {
+        // Not a zero error: there is no error to report.
+        out.update({{"diameter_error_mean_abs_mm", nullptr}, {"diameter_error_max_abs_mm", nullptr}});
+        not_computed.insert(not_computed.begin(), json{{"measure", "diameter error"}, {"reason", "no station could be fitted"}});
+    } else {
+        mean_abs /= static_cast<double>(diameter_errors.size());
+        out.update({{"diameter_error_mean_abs_mm", mean_abs}, {"diameter_error_max_abs_mm", worst}});
+    }
+    if (!not_computed.empty()) out["not_computed"] = not_computed;
     return out;
 }
 
