@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -16,6 +15,8 @@
 #include "slv/envelope/report.hpp"
 #include "slv/envelope/runner.hpp"
 #include "slv/envelope/sweeps.hpp"
+#include "slv/tools/cli_checks.hpp"
+#include "slv/tools/output_file.hpp"
 #include "slv/tools/progress_bar.hpp"
 
 using namespace slv::envelope;
@@ -32,12 +33,6 @@ std::string sweep_names() {
     std::string names;
     for (const auto& d : sweep_definitions()) names += (names.empty() ? "" : ", ") + std::string(d.name);
     return names;
-}
-
-void write_text(const std::string& path, const std::string& text) {
-    std::ofstream out(path);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + path + " (does its directory exist?)");
 }
 
 void print_failing_frames(const std::vector<FrameRecord>& records, int limit) {
@@ -76,13 +71,14 @@ int main(int argc, char** argv) {
     app.add_option("--mounting", mounting, "parallel, converging or both")
         ->check(CLI::IsMember({"parallel", "converging", "both"}));
     app.add_option("--scale", sweep_options.scale, "frames per sweep times this (1: a few minutes in all)")
-        ->check(CLI::Range(0.01, 100.0));
+        ->check(slv::tools::finite_in(0.01, 100.0));
     app.add_option("--frames-per-sweep", sweep_options.frames_per_sweep, "exactly this many frames per sweep and mounting")
         ->check(CLI::Range(1, 100000));
     app.add_option("--seed", sweep_options.seed, "seed of the drawn parameters and the images: the same seed, the same numbers");
     app.add_option("--threads", run_options.threads, "render threads (the results do not depend on it)")->check(CLI::Range(1, 64));
-    app.add_option("--json", json_path, "write the summaries and every frame's record as JSON");
-    app.add_option("--markdown", markdown_path, "write a Markdown table per sweep (for docs/accuracy.md)");
+    app.add_option("--json", json_path, "write the summaries and every frame's record as JSON")->check(slv::tools::output_file());
+    app.add_option("--markdown", markdown_path, "write a Markdown table per sweep (for docs/accuracy.md)")
+        ->check(slv::tools::output_file());
     app.add_option("--frames-dir", frames_dir, "save failing frames there: noisy and clean PGM, truth and parameters JSON");
     app.add_option("--frames-limit", frames_limit, "with --frames-dir: the first this many failing frames of each sweep and "
                                                    "mounting (0: all; about 2.7 MB a frame)")
@@ -142,8 +138,8 @@ int main(int argc, char** argv) {
             std::printf("failing frames (first %d):\n", list_failures);
             print_failing_frames(records, list_failures);
         }
-        if (!json_path.empty()) write_text(json_path, report_json(summaries, records, command).dump(1) + "\n");
-        if (!markdown_path.empty()) write_text(markdown_path, markdown_tables(summaries, command));
+        if (!json_path.empty()) slv::tools::write_text_file(json_path, report_json(summaries, records, command).dump(1) + "\n");
+        if (!markdown_path.empty()) slv::tools::write_text_file(markdown_path, markdown_tables(summaries, command));
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 1;

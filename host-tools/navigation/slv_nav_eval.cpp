@@ -14,6 +14,7 @@
 
 #include "slv/evaluation/pose_drift.hpp"
 #include "slv/navigation/pose/pose_estimation.hpp"
+#include "slv/tools/cli_checks.hpp"
 
 namespace {
 
@@ -39,7 +40,16 @@ int main(int argc, char** argv) {
     try {
         const std::filesystem::path recording = with_extension(base, ".slvrec");
         const std::filesystem::path sidecar = with_extension(base, ".slvgt");
+        // The positional names either file: say which one is missing, and where it was looked for.
+        for (const auto& [path, what] : {std::pair{recording, "recording"}, std::pair{sidecar, "ground-truth sidecar"}}) {
+            const std::string problem = slv::tools::check_input_file(path.string());
+            if (!problem.empty()) throw std::runtime_error("the " + std::string(what) + " of " + base + ": " + problem);
+        }
         const std::vector<slv::evaluation::TruthPose> truth = slv::evaluation::read_truth_poses(sidecar);
+        if (truth.empty()) {
+            throw std::runtime_error(sidecar.string() +
+                                     " holds no true pose: check it is the .slvgt sidecar slv-sim wrote with the recording");
+        }
 
         slv::navigation::NavigationReadReport read;
         const slv::navigation::NavigationInput input = slv::navigation::read_navigation_input(recording, &read);

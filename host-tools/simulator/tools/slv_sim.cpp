@@ -2,6 +2,7 @@
 // and the DVL) to a recording (<out>.slvrec) with its ground truth (<out>.slvgt).
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +10,7 @@
 #include "slv/calibration/calibration_file.hpp"
 #include "slv/sim/scene/scene_builder.hpp"
 #include "slv/sim/survey/survey_runner.hpp"
+#include "slv/tools/cli_checks.hpp"
 #include "slv/tools/progress_bar.hpp"
 
 int main(int argc, char** argv) {
@@ -19,15 +21,15 @@ int main(int argc, char** argv) {
     bool list = false;
     std::string scene_file;
     app.add_option("-p,--preset", settings.preset, "scene preset (--list shows them)");
-    app.add_option("-s,--scene", scene_file, "scene JSON file instead of a preset (docs/scene-format.md)")
-        ->check(CLI::ExistingFile);
-    app.add_option("-o,--output", output, "output path without extension: writes .slvrec and .slvgt");
-    app.add_option("-c,--calibration", calibration_path, "sensor calibration file (default: the built-in one)");
+    app.add_option("-s,--scene", scene_file, "scene JSON file instead of a preset (docs/scene-format.md)")->check(slv::tools::input_file());
+    app.add_option("-o,--output", output, "output path without extension: writes .slvrec and .slvgt")->check(slv::tools::output_stem());
+    app.add_option("-c,--calibration", calibration_path, "sensor calibration file (default: the built-in one)")
+        ->check(slv::tools::input_file());
     app.add_option("--seed", settings.seed, "random seed: the same seed gives the same recording, bit for bit");
-    app.add_option("--frame-rate", settings.frame_rate_hz, "camera frames per second")->check(CLI::Range(0.1, 200.0));
-    app.add_option("--speed", settings.speed_mps, "survey speed along the pipe, m/s")->check(CLI::Range(0.01, 2.0));
+    app.add_option("--frame-rate", settings.frame_rate_hz, "camera frames per second")->check(slv::tools::finite_in(0.1, 200.0));
+    app.add_option("--speed", settings.speed_mps, "survey speed along the pipe, m/s")->check(slv::tools::finite_in(0.01, 2.0));
     app.add_option("--working-distance", settings.working_distance_m, "camera to the pipe's top, m")
-        ->check(CLI::Range(0.1, 3.0));
+        ->check(slv::tools::finite_in(0.1, 3.0));
     app.add_option("--max-frames", settings.max_frames, "stop after this many frames (0: the whole path)")
         ->check(CLI::NonNegativeNumber);
     bool no_render = false;
@@ -57,6 +59,11 @@ int main(int argc, char** argv) {
             bar.update(static_cast<std::uint64_t>(done));
         });
         bar.finish();
+        if (summary.frames == 0) {
+            throw std::runtime_error(output +
+                                     ".slvrec holds no frame: the path gave none (check --max-frames, the scene's path and "
+                                     "--speed / --frame-rate)");
+        }
         std::printf("%s.slvrec: %d frames%s, %d DVL lines, %d IMU samples, %.1f s simulated, %.2f m travelled\n",
                     output.c_str(), summary.frames, no_render ? " (not rendered)" : "", summary.dvl_lines,
                     summary.imu_samples, summary.duration_s, summary.distance_m);
