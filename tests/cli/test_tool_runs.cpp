@@ -249,7 +249,8 @@ TEST_CASE("slv-evaluate reports a measure it could not compute as missing, never
 
 TEST_CASE("slv-sim refuses non-finite and out-of-range numbers and unwritable outputs before rendering", "[cli][sim]") {
     const std::string sim = SLV_SIM_TOOL;
-    const std::string out = " -o " + quoted(work() / "never");
+    // --no-render and one frame: a tool that wrongly accepts the value ends in seconds.
+    const std::string out = " --no-render --max-frames 1 -o " + quoted(work() / "never");
     for (const std::string option : {"--working-distance nan", "--speed inf", "--frame-rate -nan", "--working-distance 5"}) {
         const Run r = run(sim + " " + option + out);
         INFO(option);
@@ -274,10 +275,11 @@ TEST_CASE("slv-nav-eval and slv-envelope name the missing file and the bad optio
     CHECK_THAT(missing.output, Contains("the recording of") && Contains("none.slvrec") && Contains("no such file"));
 
     const std::string envelope = SLV_ENVELOPE_TOOL;
-    const Run scale = run(envelope + " --scale nan");
+    // An unknown sweep: a tool that wrongly accepts the value stops there, not after a whole run.
+    const Run scale = run(envelope + " --sweep no-such-sweep --scale nan");
     CHECK(scale.status != 0);
     CHECK_THAT(scale.output, Contains("--scale") && Contains("not finite"));
-    const Run json = run(envelope + " --json " + quoted(work() / "no-dir" / "e.json"));
+    const Run json = run(envelope + " --sweep no-such-sweep --json " + quoted(work() / "no-dir" / "e.json"));
     CHECK(json.status != 0);
     CHECK_THAT(json.output, Contains("--json") && Contains("does not exist"));
 }
