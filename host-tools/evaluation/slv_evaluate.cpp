@@ -58,7 +58,9 @@ int main(int argc, char** argv) {
             scene = metadata.scene.at("scene");
             break;
         }
-        if (scene.is_null()) throw std::runtime_error(recording_path + " has no metadata record");
+        if (scene.is_null())
+            throw std::runtime_error(recording_path +
+                                     " has no metadata record: check it is the recording (.slvrec) the cloud was made from");
         std::vector<Eigen::Vector3d> points;
         std::vector<std::uint64_t> lines;
         pointcloud::CloudReader cloud(cloud_path);

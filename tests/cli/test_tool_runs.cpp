@@ -177,6 +177,12 @@ TEST_CASE("slv-cloud checks its outputs and refuses what gives no cloud", "[cli]
     CHECK(cloud_in_missing_dir.status != 0);
     CHECK_THAT(cloud_in_missing_dir.output, Contains("--output") && Contains("does not exist"));
 
+    const fs::path calibration = work() / "cloud_calibration.json";
+    slv::calibration::write_calibration(calibration, slv::calibration::default_calibration());
+    const Run wrong_kind = run(cloud + " -q " + quoted(calibration) + " -o " + quoted(work() / "wrong.ply"));
+    CHECK(wrong_kind.status == 1);
+    CHECK_THAT(wrong_kind.output, Contains("cloud_calibration.json"));
+
     const Run sidecar = run(cloud + " -q " + quoted(with(survey(), ".slvgt")) + " -o " + ply);
     CHECK(sidecar.status == 1);
     CHECK_THAT(sidecar.output, Contains("is a ground-truth sidecar, not a recording"));
@@ -236,6 +242,12 @@ TEST_CASE("slv-evaluate reports a measure it could not compute as missing, never
     CHECK(missing_dir.status != 0);
     CHECK_THAT(missing_dir.output, Contains("--json") && Contains("does not exist"));
 
+    const fs::path calibration = work() / "evaluate_calibration.json";
+    slv::calibration::write_calibration(calibration, slv::calibration::default_calibration());
+    const Run wrong_kind = run(evaluate + " " + quoted(ply) + " -r " + quoted(calibration));
+    CHECK(wrong_kind.status == 1);
+    CHECK_THAT(wrong_kind.output, Contains("evaluate_calibration.json has no metadata record: check it is the recording"));
+
     const fs::path empty = work() / "empty.ply";
     slv::pointcloud::open_cloud_writer(empty, {})->close();
     const Run no_points = run(evaluate + " " + quoted(empty) + " -r " + rec);
@@ -263,6 +275,10 @@ TEST_CASE("slv-sim refuses non-finite and out-of-range numbers and unwritable ou
     const Run missing_dir = run(sim + " --no-render -o " + quoted(work() / "no-dir" / "s"));
     CHECK(missing_dir.status != 0);
     CHECK_THAT(missing_dir.output, Contains("--output") && Contains("does not exist"));
+
+    const Run preset = run(sim + " --preset no-such-preset" + out);
+    CHECK(preset.status != 0);
+    CHECK_THAT(preset.output, Contains("--preset") && Contains("no-such-preset"));
 
     const Run directory = run(sim + " --scene " + quoted(work().path()) + out);
     CHECK(directory.status != 0);

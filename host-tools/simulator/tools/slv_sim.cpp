@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
     std::string calibration_path;
     bool list = false;
     std::string scene_file;
-    app.add_option("-p,--preset", settings.preset, "scene preset (--list shows them)");
+    app.add_option("-p,--preset", settings.preset, "scene preset (--list shows them)")
+        ->check(CLI::IsMember(slv::sim::scene::preset_names()));
     app.add_option("-s,--scene", scene_file, "scene JSON file instead of a preset (docs/scene-format.md)")->check(slv::tools::input_file());
     app.add_option("-o,--output", output, "output path without extension: writes .slvrec and .slvgt")->check(slv::tools::output_stem());
     app.add_option("-c,--calibration", calibration_path, "sensor calibration file (default: the built-in one)")
