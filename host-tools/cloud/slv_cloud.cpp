@@ -173,7 +173,7 @@ int main(int argc, char** argv) {
                                      " frames gave no point, the cloud is empty: check the frame statuses above, the calibration "
                                      "and that the poses (--pose) cover the frames");
         }
-        return 0;
+        return tools::finish_output(0, "slv-cloud");
     } catch (const std::exception& e) {
         std::fprintf(stderr, "slv-cloud: %s\n", e.what());
         return 1;

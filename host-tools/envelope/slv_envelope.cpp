@@ -144,5 +144,5 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 1;
     }
-    return 0;
+    return slv::tools::finish_output(0, "slv-envelope");
 }

@@ -133,9 +133,9 @@ int main(int argc, char** argv) {
         if (!missing.empty()) {
             std::fprintf(stderr, "slv-evaluate: incomplete: %zu measures not computed (listed above%s)\n", missing.size(),
                          json_path.empty() ? "" : " and under \"not_computed\" in the JSON");
-            return kIncomplete;
+            return tools::finish_output(kIncomplete, "slv-evaluate");
         }
-        return 0;
+        return tools::finish_output(0, "slv-evaluate");
     } catch (const std::exception& e) {
         std::fprintf(stderr, "slv-evaluate: %s\n", e.what());
         return 1;

@@ -18,14 +18,15 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "slv/extraction/sensor_extractor.hpp"
 #include "slv/calibration/sensor_json.hpp"
 #include "slv/evaluation/stripe_score.hpp"
+#include "slv/extraction/sensor_extractor.hpp"
 #include "slv/features/feature_check.hpp"
 #include "slv/io/pgm.hpp"
 #include "slv/recording/recording_reader.hpp"
 #include "slv/stripe/extractor.hpp"
 #include "slv/tools/cli_checks.hpp"
+#include "slv/tools/output_file.hpp"
 
 using namespace slv;
 namespace fs = std::filesystem;
@@ -326,7 +327,7 @@ int main(int argc, char** argv) {
 
     try {
         if (!recording_path.empty()) {
-            return replay(recording_path, seabed_hint);
+            return tools::finish_output(replay(recording_path, seabed_hint), "slv-extract");
         }
         std::vector<Job> jobs;
         if (frames.empty()) {
@@ -376,5 +377,5 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 1;
     }
-    return 0;
+    return tools::finish_output(0, "slv-extract");
 }

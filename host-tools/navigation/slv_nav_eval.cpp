@@ -15,6 +15,7 @@
 #include "slv/evaluation/pose_drift.hpp"
 #include "slv/navigation/pose/pose_estimation.hpp"
 #include "slv/tools/cli_checks.hpp"
+#include "slv/tools/output_file.hpp"
 
 namespace {
 
@@ -108,5 +109,5 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 1;
     }
-    return 0;
+    return slv::tools::finish_output(0, "slv-nav-eval");
 }

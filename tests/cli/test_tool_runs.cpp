@@ -37,9 +37,10 @@ std::string quoted(const fs::path& p) {
     return text;
 }
 
-Run run(const std::string& command) {
+// `redirect`: where stdout goes; stderr always comes back in `output`.
+Run run(const std::string& command, const std::string& redirect = "2>&1") {
     Run r;
-    std::FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+    std::FILE* pipe = ::popen((command + " " + redirect).c_str(), "r");
     REQUIRE(pipe != nullptr);
     char buffer[4096];
     std::size_t n = 0;
@@ -98,6 +99,16 @@ TEST_CASE("slv-extract replays a good recording and scores it", "[cli][extract]"
     const Run r = run(extract + " -r " + quoted(with(survey(), ".slvrec")));
     CHECK(r.status == 0);
     CHECK_THAT(r.output, Contains("3 frames") && Contains("against the ground truth"));
+}
+
+TEST_CASE("the tools exit non-zero when their standard output cannot be written", "[cli][stdout]") {
+    const std::string to_full_disk = "2>&1 >/dev/full";
+    const Run r = run(extract + " -r " + quoted(with(survey(), ".slvrec")), to_full_disk);
+    CHECK(r.status == 1);
+    CHECK_THAT(r.output, Contains("slv-extract: cannot write the standard output: No space left on device"));
+    const Run sim = run(std::string(SLV_SIM_TOOL) + " --no-render --max-frames 1 -o " + quoted(work() / "stdout"), to_full_disk);
+    CHECK(sim.status == 1);
+    CHECK_THAT(sim.output, Contains("slv-sim: cannot write the standard output: No space left on device"));
 }
 
 TEST_CASE("slv-extract refuses a sidecar whose point arrays are malformed, naming the file and the field", "[cli][extract]") {

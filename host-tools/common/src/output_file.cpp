@@ -36,4 +36,12 @@ void write_text_file(const std::filesystem::path& path, std::string_view text) {
     if (std::fclose(file) != 0) fail(path, "close", errno);
 }
 
+int finish_output(int status, const char* tool) {
+    errno = 0;
+    if (std::fflush(stdout) == 0 && std::ferror(stdout) == 0) return status;
+    const int error = errno;
+    std::fprintf(stderr, "%s: cannot write the standard output: %s\n", tool, error != 0 ? std::strerror(error) : "write error");
+    return status == 0 ? 1 : status;
+}
+
 }  // namespace slv::tools

@@ -11,6 +11,7 @@
 #include "slv/sim/scene/scene_builder.hpp"
 #include "slv/sim/survey/survey_runner.hpp"
 #include "slv/tools/cli_checks.hpp"
+#include "slv/tools/output_file.hpp"
 #include "slv/tools/progress_bar.hpp"
 
 int main(int argc, char** argv) {
@@ -73,5 +74,5 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 1;
     }
-    return 0;
+    return slv::tools::finish_output(0, "slv-sim");
 }
