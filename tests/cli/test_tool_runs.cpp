@@ -270,6 +270,23 @@ TEST_CASE("slv-evaluate reports a measure it could not compute as missing, never
     CHECK_THAT(directory.output, Contains("cloud") && Contains("is a directory"));
 }
 
+TEST_CASE("slv-evaluate exits 0 with every measure computed when the pipe is covered", "[cli][evaluate]") {
+    // 80 frames: about 0.4 m of the pipe, several 100 mm stations.
+    const fs::path base = work() / "covered";
+    REQUIRE(run(std::string(SLV_SIM_TOOL) + " --preset straight-pipe --max-frames 80 -o " + quoted(base)).status == 0);
+    REQUIRE(run(cloud + " -q " + quoted(with(base, ".slvrec")) + " -o " + quoted(with(base, ".ply"))).status == 0);
+    const fs::path json_path = with(base, ".json");
+    const Run r =
+        run(evaluate + " " + quoted(with(base, ".ply")) + " -r " + quoted(with(base, ".slvrec")) + " --json " + quoted(json_path));
+    CHECK(r.status == 0);
+    CHECK_THAT(r.output, Contains("diameter error mean |e|") && !Contains("not computed"));
+    std::ifstream in(json_path);
+    const nlohmann::json document = nlohmann::json::parse(in);
+    CHECK(document.at("complete") == true);
+    CHECK(document.at("not_computed").empty());
+    CHECK(document.at("objects").at(0).at("diameter_error_mean_abs_mm").is_number());
+}
+
 TEST_CASE("slv-sim refuses non-finite and out-of-range numbers and unwritable outputs before rendering", "[cli][sim]") {
     const std::string sim = SLV_SIM_TOOL;
     // --no-render and one frame: a tool that wrongly accepts the value ends in seconds.
