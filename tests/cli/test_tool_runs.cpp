@@ -149,7 +149,14 @@ TEST_CASE("slv-extract refuses files of the wrong kind and bad options", "[cli][
     slv::calibration::write_calibration(calibration, slv::calibration::default_calibration());
     const Run as_recording = run(extract + " -r " + quoted(calibration));
     CHECK(as_recording.status == 1);
-    CHECK_THAT(as_recording.output, Contains("calibration.json: no frame could be read"));
+    CHECK_THAT(as_recording.output, Contains("calibration.json is not an SLV recording"));
+
+    // A recording in which nothing could be read (here: empty) is an error too, not 0 frames.
+    const fs::path empty_recording = work() / "empty.slvrec";
+    { std::ofstream touch(empty_recording); }
+    const Run empty = run(extract + " -r " + quoted(empty_recording));
+    CHECK(empty.status == 1);
+    CHECK_THAT(empty.output, Contains("empty.slvrec: no frame could be read"));
 
     const Run sidecar = run(extract + " -r " + quoted(with(survey(), ".slvgt")));
     CHECK(sidecar.status == 1);
@@ -257,7 +264,7 @@ TEST_CASE("slv-evaluate reports a measure it could not compute as missing, never
     slv::calibration::write_calibration(calibration, slv::calibration::default_calibration());
     const Run wrong_kind = run(evaluate + " " + quoted(ply) + " -r " + quoted(calibration));
     CHECK(wrong_kind.status == 1);
-    CHECK_THAT(wrong_kind.output, Contains("evaluate_calibration.json has no metadata record: check it is the recording"));
+    CHECK_THAT(wrong_kind.output, Contains("evaluate_calibration.json is not an SLV recording"));
 
     const fs::path empty = work() / "empty.ply";
     slv::pointcloud::open_cloud_writer(empty, {})->close();

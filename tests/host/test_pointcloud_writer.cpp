@@ -364,7 +364,7 @@ TEST_CASE("point cloud: a PCD header with two WIDTH lines is refused, and repair
     const auto path = dir / "dup.pcd";
     {
         PcdCloudWriter writer(path, fast_options());
-        for (int i = 0; i < 3; ++i) writer.add(cloud_test_point(i));
+        for (std::uint64_t i = 0; i < 3; ++i) writer.add(cloud_test_point(i));
         writer.close();
     }
     std::string bytes = file_text(path);
@@ -383,7 +383,7 @@ TEST_CASE("point cloud: a count near 2^64 is an over-claim, not an overflow", "[
     const auto path = dir / "huge.ply";
     {
         PlyCloudWriter writer(path, fast_options());
-        for (int i = 0; i < 2; ++i) writer.add(cloud_test_point(i));
+        for (std::uint64_t i = 0; i < 2; ++i) writer.add(cloud_test_point(i));
         writer.close();
     }
     std::string bytes = file_text(path);
