@@ -28,7 +28,8 @@ if(NOT SLV_DEVICE_BUILD)
   file(GLOB SLV_HOST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/host/*.cpp)
   add_executable(slv_host_tests ${SLV_HOST_TEST_SOURCES})
   target_compile_definitions(slv_host_tests PRIVATE
-    SLV_REFERENCE_DIR="${SLV_REFERENCE_DIR}" SLV_GOLDEN_DIR="${SLV_GOLDEN_DIR}")
+    SLV_REFERENCE_DIR="${SLV_REFERENCE_DIR}" SLV_GOLDEN_DIR="${SLV_GOLDEN_DIR}"
+    SLV_SDK_DATA_DIR="${PROJECT_SOURCE_DIR}/sdk/data")
   target_link_libraries(slv_host_tests PRIVATE slv_test_support slv_sdk slv_shared slv_catch_main slv_warnings)
   # The DVL tests (host/test_dvl_*.cpp) read the simulator's DVL lines and use its command responder.
   target_link_libraries(slv_host_tests PRIVATE slv_simulator)

@@ -168,8 +168,10 @@ void compact_tables(const fs::path& root) {
     coarse.step_u_log2 = 6;
     coarse.step_v_log2 = 6;
     for (int laser = 0; laser < 2; ++laser) {
-        write_bytes(dir / ("laser" + std::to_string(laser + 1) + ".bin"),
-                    slv::triangulation::serialise(slv::triangulation::build_compact_table(model, laser, coarse)));
+        std::vector<std::uint8_t> bytes = slv::triangulation::serialise(slv::triangulation::build_compact_table(model, laser, coarse));
+        // The fuzz target's last byte: even, the table as stored; odd, its CRC resealed first.
+        bytes.push_back(static_cast<std::uint8_t>(laser));
+        write_bytes(dir / ("laser" + std::to_string(laser + 1) + ".bin"), bytes);
     }
 }
 

@@ -291,6 +291,27 @@ TEST_CASE("A calibration whose laser never reaches the image is refused, saying 
     REQUIRE_THROWS_WITH(derive_extraction_setup(cal.geometry), Catch::Contains("both lasers' stripes"));
 }
 
+TEST_CASE("An impossible calibration is refused for its own cause, not for a consequence", "[calibration][robustness]") {
+    SECTION("laser 2 a copy of laser 1: the stripes can never be told apart") {
+        SensorCalibration cal = default_calibration();
+        cal.geometry.lasers[1] = cal.geometry.lasers[0];
+        CHECK_THROWS_WITH(derive_extraction_setup(cal.geometry),
+                          Catch::Contains("within 4 px of each other at every depth") && Catch::Contains("two different lasers"));
+    }
+    SECTION("a focal length of 5 px: stripes in the image at the port, not a table's depth limit") {
+        SensorCalibration cal = default_calibration();
+        cal.geometry.camera.fx = 5.0;
+        cal.geometry.camera.fy = 5.0;
+        CHECK_THROWS_WITH(derive_extraction_setup(cal.geometry),
+                          Catch::Contains("closer than the 32 mm") && Catch::Contains("intrinsics (fx, fy") &&
+                              !Catch::Contains("compact table"));
+    }
+    SECTION("the converging sensor, whose stripes cross at one depth, is still accepted") {
+        const auto converging = read_calibration(std::string(SLV_SDK_DATA_DIR) + "/converging-calibration.json");
+        REQUIRE_NOTHROW(derive_extraction_setup(converging.geometry));
+    }
+}
+
 TEST_CASE("Hostile calibration files are refused naming the file, the field and what to do", "[calibration][robustness]") {
     slv::test::TempDir dir("slv_calibration");
     const auto path = dir / "hostile.json";

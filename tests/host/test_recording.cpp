@@ -544,7 +544,8 @@ TEST_CASE("A frame stamped near INT64_MAX is refused before its mid-exposure is 
     }
     const ReadResult result = read_all_records(path);
     REQUIRE(result.records.size() == 3);
-    CHECK_THROWS_WITH(decode_frame(result.records[0]), Catch::Contains("out of range"));
+    // The error names the file the record came from, not just its offset.
+    CHECK_THROWS_WITH(decode_frame(result.records[0]), Catch::Contains("out of range") && Catch::Contains("late.slvrec: record at offset"));
     const FrameRecord frame = decode_frame(result.records[1]);
     CHECK(mid_exposure_us(frame) == t0 + 500);
 }

@@ -118,6 +118,29 @@ std::unique_ptr<ExtractionSetup> derive_extraction_setup(const optics::SensorGeo
             "stripe extraction: there is no depth at which both lasers' stripes are in the image; check the calibration's "
             "lasers (origin_mm, central_dir) and intrinsics");
     }
+    // Two sheets that give the same stripe at every depth cannot be told apart (a laser's origin or
+    // direction copied from the other): no row peak could ever be attributed to one of them.
+    double widest_row_gap = 0.0;
+    for (double z = range->min_mm; z <= range->max_mm; z += 1.0) {
+        const auto row1 = stripe_row_at_depth(sensor, 0, z), row2 = stripe_row_at_depth(sensor, 1, z);
+        if (row1 && row2) widest_row_gap = std::max(widest_row_gap, std::abs(*row1 - *row2));
+    }
+    if (widest_row_gap < kMinStripeSeparationPx) {
+        throw std::invalid_argument(
+            "stripe extraction: the two lasers' stripes lie within " + std::to_string(static_cast<int>(kMinStripeSeparationPx)) +
+            " px of each other at every depth, so no stripe can be told to be laser 1's or laser 2's; check that "
+            "lasers[0] and lasers[1] (origin_mm, central_dir) are two different lasers");
+    }
+    // The device's table holds depths from kMinCompactTableDepthMm: stripes already in the image closer to
+    // the port than that mean intrinsics or lasers that no sensor of this design has.
+    if (stripe_depth_range(sensor, *range).min_mm <= triangulation::kMinCompactTableDepthMm) {
+        throw std::invalid_argument(
+            "stripe extraction: the calibration puts the lasers' stripes in the image already " +
+            std::to_string(static_cast<int>(stripe_depth_range(sensor, *range).min_mm)) + " mm from the camera, closer than the " +
+            std::to_string(static_cast<int>(triangulation::kMinCompactTableDepthMm)) +
+            " mm the device's triangulation holds; check the calibration's intrinsics (fx, fy: focal lengths in pixels) and "
+            "lasers (origin_mm, central_dir)");
+    }
     base.image_width = static_cast<std::uint16_t>(sensor.camera.width);
     base.image_height = static_cast<std::uint16_t>(sensor.camera.height);
     // Eq. 2's ROI around the brightest row must reach every row a stripe can be in: at the ends of

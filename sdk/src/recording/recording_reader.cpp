@@ -219,6 +219,7 @@ std::optional<Record> RecordingReader::next() {
         record.flags = header.flags;
         record.timestamp_us = header.timestamp_us;
         record.offset = at;
+        record.source = name_;
         std::array<std::uint8_t, kRecordTrailerSize> trailer{};
         bool read_ok = true;
         bool crc_ok = false;

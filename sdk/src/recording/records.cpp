@@ -12,7 +12,8 @@ namespace {
 #endif
 
 [[noreturn]] void malformed(const Record& record, const std::string& why) {
-    throw std::runtime_error("recording: record at offset " + std::to_string(record.offset) + ": " + why);
+    const std::string file = record.source.empty() ? std::string() : record.source + ": ";
+    throw std::runtime_error("recording: " + file + "record at offset " + std::to_string(record.offset) + ": " + why);
 }
 
 void expect_type(const Record& record, RecordType type, const char* name) {

@@ -20,7 +20,8 @@ CompactSheetTable build_compact_table(const ExactSheetModel& model, int laser, c
     if (settings.step_u_log2 < 1 || settings.step_u_log2 > 6 || settings.step_v_log2 < 1 || settings.step_v_log2 > 6) {
         throw std::invalid_argument("compact table: step_u_log2 and step_v_log2 must be 1..6");
     }
-    if (!(settings.min_depth_mm > 32.0 && settings.max_depth_mm > settings.min_depth_mm && settings.max_depth_mm < 8000.0)) {
+    if (!(settings.min_depth_mm > kMinCompactTableDepthMm && settings.max_depth_mm > settings.min_depth_mm &&
+          settings.max_depth_mm < kMaxCompactTableDepthMm)) {
         throw std::invalid_argument("compact table: need 32 < min_depth_mm < max_depth_mm < 8000");
     }
     const auto& camera = model.sensor().camera;

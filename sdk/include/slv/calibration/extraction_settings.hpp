@@ -21,7 +21,9 @@ struct DepthRange {
     double max_mm = 0.0;
 };
 inline constexpr double kMaxExtractionDepthMm = 1200.0;
-inline constexpr double kMaxSeabedTiltDeg = 30.0;  // seabed slope plus roll or pitch the settings allow for
+inline constexpr double kMaxSeabedTiltDeg = 30.0;
+// Two lasers whose stripes are never further apart than this are refused as one laser given twice.
+inline constexpr double kMinStripeSeparationPx = 4.0;  // seabed slope plus roll or pitch the settings allow for
 
 // The image row where laser `laser` (0 = laser 1) meets a plane perpendicular to the optical axis
 // at `depth_mm`, for its central ray, through the port. Empty if the ray misses the plane or its

@@ -92,6 +92,7 @@ struct Record {
     std::int64_t timestamp_us = 0;
     std::uint64_t offset = 0;  // of its header in the file
     std::vector<std::uint8_t> payload;
+    std::string source;        // the file it was read from (RecordingReader): decode errors name it
 
     [[nodiscard]] bool is(RecordType t) const { return type == static_cast<std::uint16_t>(t); }
 };

@@ -8,6 +8,10 @@
 
 namespace slv::triangulation {
 
+// The depths a compact table can hold (w = 1 / z in needs z > 32 mm; see compact_sheet_table.hpp).
+inline constexpr double kMinCompactTableDepthMm = 32.0;
+inline constexpr double kMaxCompactTableDepthMm = 8000.0;
+
 struct CompactTableSettings {
     int step_u_log2 = 5;          // 32 px between node columns
     int step_v_log2 = 4;          // 16 px between node rows
