@@ -1,6 +1,7 @@
 #include "slv/envelope/frame_files.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -9,6 +10,7 @@
 
 #include "slv/envelope/report.hpp"
 #include "slv/io/pgm.hpp"
+#include "slv/io/stream_error.hpp"
 #include "slv/sim/render/frame_renderer.hpp"
 #include "slv/sim/scene/scene_builder.hpp"
 
@@ -16,9 +18,14 @@ namespace slv::envelope {
 namespace {
 
 void write_json(const std::filesystem::path& path, const nlohmann::json& document) {
+    errno = 0;
     std::ofstream out(path);
     out << document.dump(1) << "\n";
-    if (!out) throw std::runtime_error("envelope: cannot write " + path.string() + " (is --frames-dir writable?)");
+    out.flush();
+    if (!out) {
+        throw std::runtime_error("envelope: cannot write " + path.string() + ": " + io::stream_failure_reason(out, errno) +
+                                 " (is --frames-dir writable?)");
+    }
 }
 
 nlohmann::json matrix_json(const Eigen::Isometry3d& t) {
