@@ -236,7 +236,10 @@ struct CellWeights {
 };
 
 CompactLookupStatus find_cell(const CompactSheetTable& table, std::int32_t u_q8, std::int32_t v_q8, CellWeights& cell) {
-    if (!has_cells(table)) return CompactLookupStatus::OutsideTable;   // never loaded, or refused and cleared
+    // A table never loaded, or refused and cleared (clear_header), has image_width and image_height
+    // 0: every pixel is outside it below, so no per-lookup has_cells() test is needed (it cost about
+    // 10,000 M7 instructions a frame). A table with fewer than 2 node rows or columns never passes
+    // load_table or check_table, and the extractor tests has_cells() once a frame.
     const int su = table.step_u_log2 + 8, sv = table.step_v_log2 + 8;  // cell size, Q8 log2
     const std::int32_t v_rel = v_q8 - (std::int32_t{table.first_row} << 8);
     if (u_q8 < 0 || v_rel < 0 || u_q8 > (std::int32_t{table.image_width} - 1) * 256 ||
