@@ -58,7 +58,9 @@ std::optional<std::int64_t> anchor_to_first_true_pose(navigation::PoseTrack& tra
     while (auto record = reader.next()) {
         if (!record->is(recording::RecordType::GroundTruth)) continue;
         const auto truth = recording::decode_ground_truth(*record);
-        Eigen::Isometry3d world_from_vehicle = reconstruction::true_camera_pose(truth.truth) * T_vehicle_camera_mm.inverse();
+        Eigen::Isometry3d world_from_vehicle = reconstruction::true_camera_pose(truth.truth, sidecar.string() + ": ground truth of frame " +
+                                                                                                 std::to_string(truth.frame_index)) *
+                                               T_vehicle_camera_mm.inverse();
         world_from_vehicle.translation() *= 1e-3;
         if (track.anchor(truth.timestamp_us, world_from_vehicle, navigation::enu_from_ned())) return truth.timestamp_us;
     }

@@ -173,50 +173,6 @@ void print_result(const stripe::FrameResult& r, double milliseconds) {
 // The sidecar's stripe points of one frame ("points": equal-length arrays "laser", "u", "v") as
 // rows per laser and column. The sidecar is outside data: every array is checked before it is
 // indexed, and a malformed one is refused with the file, the frame and the field named.
-TruthRows truth_rows_of(const recording::GroundTruthRecord& g, const fs::path& sidecar, int width) {
-    const std::string where = sidecar.string() + ": ground truth of frame " + std::to_string(g.frame_index) + ": ";
-    const std::string what_to_do = " (the sidecar is damaged or not slv-sim's: regenerate it, or move it away to replay without scores)";
-    if (!g.truth.is_object() || !g.truth.contains("points") || !g.truth["points"].is_object()) {
-        throw std::runtime_error(where + "no \"points\" object" + what_to_do);
-    }
-    const nlohmann::json& points = g.truth["points"];
-    for (const char* key : {"laser", "u", "v"}) {
-        if (!points.contains(key) || !points[key].is_array()) {
-            throw std::runtime_error(where + "points." + key + " is missing or not an array" + what_to_do);
-        }
-    }
-    const std::size_t count = points["laser"].size();
-    for (const char* key : {"u", "v"}) {
-        if (points[key].size() != count) {
-            throw std::runtime_error(where + "points." + key + " has " + std::to_string(points[key].size()) + " entries, points.laser " +
-                                     std::to_string(count) + what_to_do);
-        }
-    }
-    TruthRows truth;
-    for (auto& rows : truth) {
-        rows.resize(static_cast<std::size_t>(width));
-    }
-    for (std::size_t i = 0; i < count; ++i) {
-        const nlohmann::json& laser = points["laser"][i];
-        const nlohmann::json& u = points["u"][i];
-        const nlohmann::json& v = points["v"][i];
-        if (!laser.is_number_integer() || (laser.get<int>() != 1 && laser.get<int>() != 2)) {
-            throw std::runtime_error(where + "points.laser[" + std::to_string(i) + "] is " + laser.dump() + ", not 1 or 2" + what_to_do);
-        }
-        for (const auto& [key, value] : {std::pair{"u", &u}, std::pair{"v", &v}}) {
-            if (!value->is_number() || !std::isfinite(value->get<double>())) {
-                throw std::runtime_error(where + "points." + key + "[" + std::to_string(i) + "] is " + value->dump() +
-                                         ", not a finite number" + what_to_do);
-            }
-        }
-        const long column = std::lround(u.get<double>());
-        if (column >= 0 && column < width) {
-            truth[static_cast<std::size_t>(laser.get<int>() - 1)][static_cast<std::size_t>(column)].push_back(v.get<double>());
-        }
-    }
-    return truth;
-}
-
 // Replays a recording: extracts every frame and, if the ground-truth sidecar is beside it, scores
 // the centres against it. Prints a summary (statuses, columns found, RMS error).
 int replay(const fs::path& recording_path, double seabed_hint_mm) {
@@ -273,7 +229,8 @@ int replay(const fs::path& recording_path, double seabed_hint_mm) {
             if (g.frame_index != frame.frame_index) {
                 continue;
             }
-            const TruthRows truth = truth_rows_of(g, truth_path, frame.width);
+            const TruthRows truth = evaluation::truth_stripe_rows(
+                g.truth, frame.width, truth_path.string() + ": ground truth of frame " + std::to_string(g.frame_index));
             for (std::size_t laser = 0; laser < 2; ++laser) {
                 total.add(evaluation::score_stripe(r.stripes[laser], truth[laser]));
             }

@@ -27,6 +27,7 @@ if(SLV_BUILD_FUZZERS)
 endif()
 
 slv_add_fuzz_target(recording 65536 slv_sdk)
+slv_add_fuzz_target(sidecar 65536 slv_sdk)
 slv_add_fuzz_target(calibration 16384 slv_sdk)
 slv_add_fuzz_target(pgm 16384 slv_sdk)
 slv_add_fuzz_target(dvl_json 4096 slv_sdk)

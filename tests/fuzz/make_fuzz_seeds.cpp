@@ -100,9 +100,12 @@ void recordings(const fs::path& root) {
                                        {"x_world", {1.0, 1.1}},
                                        {"y_world", {2.0, 2.1}},
                                        {"z_world", {-0.7, -0.6}}};
-        writer.write_ground_truth(t0 + 1000, 0, {{"points", points}});
+        const nlohmann::json pose = {{0.0, -1.0, 0.0, 100.0}, {1.0, 0.0, 0.0, 200.0}, {0.0, 0.0, 1.0, 900.0}, {0.0, 0.0, 0.0, 1.0}};
+        writer.write_ground_truth(t0 + 1000, 0, {{"T_world_cam", pose}, {"points", points}});
         writer.finish();
     }
+    const fs::path sidecar_dir = folder(root, "sidecar");
+    fs::copy_file(dir / "survey.slvgt", sidecar_dir / "survey.slvgt", fs::copy_options::overwrite_existing);
 }
 
 void calibrations(const fs::path& root) {

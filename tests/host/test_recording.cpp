@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "slv/calibration/calibration_file.hpp"
+#include "slv/evaluation/stripe_score.hpp"
 #include "slv/navigation/pose/navigation_input.hpp"
 #include "slv/pointcloud/cloud_writer.hpp"
 #include "slv/reconstruction/recording_cloud.hpp"
@@ -567,4 +568,43 @@ TEST_CASE("The cloud and navigation jobs refuse a sidecar given as the recording
                       Catch::Contains("run.slvgt") && Catch::Contains("is a ground-truth sidecar"));
     CHECK_THROWS_WITH(slv::navigation::read_navigation_input(dir / "run.slvgt"),
                       Catch::Contains("run.slvgt") && Catch::Contains("is a ground-truth sidecar"));
+}
+
+TEST_CASE("A sidecar's true pose and stripe points are checked before they are used", "[recording][robustness]") {
+    const nlohmann::json identity = {{0.0, -1.0, 0.0, 10.0}, {1.0, 0.0, 0.0, 20.0}, {0.0, 0.0, 1.0, 30.0}, {0.0, 0.0, 0.0, 1.0}};
+    const Eigen::Isometry3d pose = slv::reconstruction::true_camera_pose({{"T_world_cam", identity}}, "gt.slvgt: frame 3");
+    CHECK(pose.translation().isApprox(Eigen::Vector3d(10.0, 20.0, 30.0)));
+
+    const auto refused = [](const nlohmann::json& truth) {
+        try {
+            (void)slv::reconstruction::true_camera_pose(truth, "gt.slvgt: frame 3");
+        } catch (const std::runtime_error& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    CHECK_THAT(refused(nlohmann::json::object()), Catch::StartsWith("gt.slvgt: frame 3: no T_world_cam"));
+    CHECK_THAT(refused({{"T_world_cam", {{1.0, 0.0, 0.0, 0.0}}}}), Catch::Contains("not 4 rows"));
+    nlohmann::json scaled = identity;
+    scaled[0][1] = -2.0;  // a rotation scaled by 2 along one axis would stretch the frame's points
+    CHECK_THAT(refused({{"T_world_cam", scaled}}), Catch::Contains("not a rigid transform"));
+    nlohmann::json text = identity;
+    text[2][3] = "30";
+    CHECK_THAT(refused({{"T_world_cam", text}}), Catch::Contains("T_world_cam[2][3] is \"30\", not a finite number"));
+    nlohmann::json projective = identity;
+    projective[3][0] = 0.5;
+    CHECK_THAT(refused({{"T_world_cam", projective}}), Catch::Contains("not a rigid transform"));
+
+    // Stripe points: one length for laser, u and v, lasers 1 or 2; other columns are ignored.
+    const nlohmann::json points = {{"points", {{"laser", {1, 2, 2}}, {"u", {3.4, 4.6, 99.0}}, {"v", {7.0, 8.0, 9.0}}}}};
+    const auto rows = slv::evaluation::truth_stripe_rows(points, 10, "gt.slvgt: frame 3");
+    CHECK(rows[0][3] == std::vector<double>{7.0});
+    CHECK(rows[1][5] == std::vector<double>{8.0});
+    nlohmann::json longer_u = points;
+    longer_u["points"]["u"].push_back(1.0);
+    CHECK_THROWS_WITH(slv::evaluation::truth_stripe_rows(longer_u, 10, "gt.slvgt: frame 3"),
+                      Catch::StartsWith("gt.slvgt: frame 3: points.u has 4 entries, points.laser 3"));
+    nlohmann::json laser_three = points;
+    laser_three["points"]["laser"][0] = 3;
+    CHECK_THROWS_WITH(slv::evaluation::truth_stripe_rows(laser_three, 10, "f"), Catch::Contains("points.laser[0] is 3, not 1 or 2"));
 }

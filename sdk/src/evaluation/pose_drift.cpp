@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "slv/reconstruction/recording_cloud.hpp"
 #include "slv/recording/recording_reader.hpp"
 
 namespace slv::evaluation {
@@ -102,11 +103,9 @@ std::vector<TruthPose> read_truth_poses(const std::filesystem::path& sidecar) {
         } else if (record->is(recording::RecordType::GroundTruth)) {
             if (!camera_from_vehicle_mm) throw std::runtime_error("truth: " + sidecar.string() + ": ground truth before metadata");
             const recording::GroundTruthRecord g = recording::decode_ground_truth(*record);
-            if (!g.truth.contains("T_world_cam")) continue;
-            Eigen::Matrix4d m;
-            for (int r = 0; r < 4; ++r)
-                for (int c = 0; c < 4; ++c) m(r, c) = g.truth.at("T_world_cam").at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(c)).get<double>();
-            Eigen::Isometry3d world_from_cam(m);
+            if (!g.truth.is_object() || !g.truth.contains("T_world_cam")) continue;
+            const Eigen::Isometry3d world_from_cam =
+                reconstruction::true_camera_pose(g.truth, sidecar.string() + ": ground truth of frame " + std::to_string(g.frame_index));
             TruthPose p;
             p.time_us = g.timestamp_us;
             p.world_from_vehicle_m = world_from_cam * *camera_from_vehicle_mm;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <utility>
 
 namespace slv::evaluation {
 
@@ -65,6 +67,50 @@ StripeScore score_stripe(const stripe::StripeProfile& profile, const ColumnTruth
         }
     }
     return score;
+}
+
+std::array<ColumnTruth, 2> truth_stripe_rows(const nlohmann::json& truth_json, int width, const std::string& where_from) {
+    const std::string where = where_from + ": ";
+    const std::string what_to_do = " (the sidecar is damaged or not slv-sim's: regenerate it, or move it away to replay without scores)";
+    if (!truth_json.is_object() || !truth_json.contains("points") || !truth_json["points"].is_object()) {
+        throw std::runtime_error(where + "no \"points\" object" + what_to_do);
+    }
+    const nlohmann::json& points = truth_json["points"];
+    for (const char* key : {"laser", "u", "v"}) {
+        if (!points.contains(key) || !points[key].is_array()) {
+            throw std::runtime_error(where + "points." + key + " is missing or not an array" + what_to_do);
+        }
+    }
+    const std::size_t count = points["laser"].size();
+    for (const char* key : {"u", "v"}) {
+        if (points[key].size() != count) {
+            throw std::runtime_error(where + "points." + key + " has " + std::to_string(points[key].size()) + " entries, points.laser " +
+                                     std::to_string(count) + what_to_do);
+        }
+    }
+    std::array<ColumnTruth, 2> truth;
+    for (auto& rows : truth) {
+        rows.resize(static_cast<std::size_t>(width));
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+        const nlohmann::json& laser = points["laser"][i];
+        const nlohmann::json& u = points["u"][i];
+        const nlohmann::json& v = points["v"][i];
+        if (!laser.is_number_integer() || (laser.get<int>() != 1 && laser.get<int>() != 2)) {
+            throw std::runtime_error(where + "points.laser[" + std::to_string(i) + "] is " + laser.dump() + ", not 1 or 2" + what_to_do);
+        }
+        for (const auto& [key, value] : {std::pair{"u", &u}, std::pair{"v", &v}}) {
+            if (!value->is_number() || !std::isfinite(value->get<double>())) {
+                throw std::runtime_error(where + "points." + key + "[" + std::to_string(i) + "] is " + value->dump() +
+                                         ", not a finite number" + what_to_do);
+            }
+        }
+        const long column = std::lround(u.get<double>());
+        if (column >= 0 && column < width) {
+            truth[static_cast<std::size_t>(laser.get<int>() - 1)][static_cast<std::size_t>(column)].push_back(v.get<double>());
+        }
+    }
+    return truth;
 }
 
 }  // namespace slv::evaluation

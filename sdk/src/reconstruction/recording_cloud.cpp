@@ -1,6 +1,7 @@
 #include "slv/reconstruction/recording_cloud.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 
@@ -26,7 +27,8 @@ public:
             if (!record) return std::nullopt;
             if (!record->is(recording::RecordType::GroundTruth)) continue;
             const auto truth = recording::decode_ground_truth(*record);
-            pending_.emplace(truth.frame_index, true_camera_pose(truth.truth));
+            pending_.emplace(truth.frame_index, true_camera_pose(truth.truth, record->source + ": ground truth of frame " +
+                                                                                  std::to_string(truth.frame_index)));
         }
     }
     const recording::RecordingReader& reader() const { return reader_; }
@@ -38,11 +40,37 @@ private:
 
 }  // namespace
 
-Eigen::Isometry3d true_camera_pose(const nlohmann::json& truth) {
-    const auto& rows = truth.at("T_world_cam");
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) t.matrix()(r, c) = rows.at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(c)).get<double>();
+Eigen::Isometry3d true_camera_pose(const nlohmann::json& truth, const std::string& where) {
+    const std::string what_to_do = " (the sidecar is damaged or not slv-sim's: regenerate it)";
+    if (!truth.is_object() || !truth.contains("T_world_cam")) {
+        throw std::runtime_error(where + ": no T_world_cam" + what_to_do);
+    }
+    const nlohmann::json& rows = truth["T_world_cam"];
+    Eigen::Matrix4d m;
+    if (!rows.is_array() || rows.size() != 4) throw std::runtime_error(where + ": T_world_cam is not 4 rows" + what_to_do);
+    for (std::size_t r = 0; r < 4; ++r) {
+        if (!rows[r].is_array() || rows[r].size() != 4) {
+            throw std::runtime_error(where + ": T_world_cam[" + std::to_string(r) + "] is not 4 numbers" + what_to_do);
+        }
+        for (std::size_t c = 0; c < 4; ++c) {
+            const nlohmann::json& value = rows[r][c];
+            if (!value.is_number() || !std::isfinite(value.get<double>())) {
+                throw std::runtime_error(where + ": T_world_cam[" + std::to_string(r) + "][" + std::to_string(c) + "] is " + value.dump() +
+                                         ", not a finite number" + what_to_do);
+            }
+            m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = value.get<double>();
+        }
+    }
+    const Eigen::Matrix3d rotation = m.topLeftCorner<3, 3>();
+    const bool rigid = (rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6 &&
+                       std::abs(rotation.determinant() - 1.0) < 1e-6 &&
+                       m.bottomRows<1>().isApprox(Eigen::RowVector4d(0.0, 0.0, 0.0, 1.0), 0.0);
+    if (!rigid) {
+        throw std::runtime_error(
+            where + ": T_world_cam is not a rigid transform (rotation orthonormal with determinant 1, last row 0 0 0 1)" + what_to_do);
+    }
+    Eigen::Isometry3d t;
+    t.matrix() = m;
     return t;
 }
 

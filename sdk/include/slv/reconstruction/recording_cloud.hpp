@@ -59,8 +59,11 @@ using CloudJobProgress = std::function<void(std::uint64_t frames_done)>;
 [[nodiscard]] CloudJobReport recording_to_cloud(const std::filesystem::path& recording, const CloudJobSettings& settings,
                                                 pointcloud::CloudWriter& writer, const CloudJobProgress& progress = {});
 
-// The camera's true pose (mm, X_world = R X_cam + t) in a simulator's ground-truth record.
-[[nodiscard]] Eigen::Isometry3d true_camera_pose(const nlohmann::json& truth);
+// The camera's true pose (mm, X_world = R X_cam + t) in a simulator's ground-truth record. Throws
+// std::runtime_error starting with `where` (the sidecar and the frame) unless "T_world_cam" is a
+// 4 x 4 array of finite numbers with a rotation (orthonormal, determinant 1, within 1e-6) and a
+// last row of 0 0 0 1: a damaged pose would silently move every point of the frame.
+[[nodiscard]] Eigen::Isometry3d true_camera_pose(const nlohmann::json& truth, const std::string& where = "ground truth");
 
 // The number of frames a recording holds (from its End record, else by reading it through).
 [[nodiscard]] std::uint64_t count_frames(const std::filesystem::path& recording);
