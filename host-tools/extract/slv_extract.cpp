@@ -155,6 +155,9 @@ void print_result(const stripe::FrameResult& r, double milliseconds) {
         if (s.columns_in_open_seabeds > 0) {
             std::printf("; dropped: %u raised centres in the open seabeds' rows", s.columns_in_open_seabeds);
         }
+        if (s.columns_mixed > 0) {
+            std::printf("; no centre: %u columns that mix two surfaces", s.columns_mixed);
+        }
         if (s.pipe_segment_known()) {
             std::printf("; pipe segment columns %u-%u (ends: %s, %s)", s.pipe.first_column, s.pipe.last_column,
                         stripe::describe(s.pipe_end_stop[0]), stripe::describe(s.pipe_end_stop[1]));

@@ -543,6 +543,7 @@ TEST_CASE("Centres: the core is within 1/64 px of the double-precision centre, i
             int walked_off_sheet = 0;  // of those, off the sheet in the reference (the core took its own centre)
             int silhouette = 0;        // the walk's last columns: boundary points without a profile centre
             int faint = 0;             // the walk's faint columns and the one inside them: no profile centre
+            int mixed = 0;             // dim seabed columns at a piece's end: no profile centre
             int valid = 0;
             double worst = 0.0;
             for (std::size_t u = 0; u < r.columns.size(); ++u) {
@@ -576,6 +577,12 @@ TEST_CASE("Centres: the core is within 1/64 px of the double-precision centre, i
                     ++behind_seabed;
                     continue;
                 }
+                // A dim seabed column at a piece's end mixes two surfaces: no profile centre.
+                const auto reference_peak = [&](std::size_t k) { return k < r.columns.size() ? r.columns[k].peak : 0; };
+                if (!core_valid && reference_valid && r.columns[u].peak * 4 < 3 * std::max(reference_peak(u - 1), reference_peak(u + 1))) {
+                    ++mixed;
+                    continue;
+                }
                 if (core_valid != reference_valid) {
                     if (mismatch_count++ < 10) {
                         mismatches << " u=" << u << (core_valid ? " (core only)" : " (OpenCV only)");
@@ -596,12 +603,13 @@ TEST_CASE("Centres: the core is within 1/64 px of the double-precision centre, i
                 }
             }
             INFO("columns that disagree:" << mismatches.str());
-            INFO("valid columns " << valid << ", largest centre difference " << worst << " px; off the sheet: core "
-                                  << s.columns_off_sheet << ", OpenCV " << r.columns_off_sheet << "; "
-                                  << int{s.pieces_behind_seabed} << " pieces (" << behind_seabed
-                                  << " columns) behind the seabed; " << walked << " columns added by the walk to the ends, "
-                                  << silhouette << " silhouette columns, " << faint << " faint ones");
+            INFO("valid columns " << valid << ", largest centre difference " << worst << " px; off the sheet: core " << s.columns_off_sheet
+                                  << ", OpenCV " << r.columns_off_sheet << "; " << int{s.pieces_behind_seabed} << " pieces ("
+                                  << behind_seabed << " columns) behind the seabed; " << walked
+                                  << " columns added by the walk to the ends, " << silhouette << " silhouette columns, " << faint
+                                  << " faint ones, " << mixed << " mixed ones (core: " << s.columns_mixed << ")");
             CHECK(mismatch_count == 0);
+            CHECK(mixed <= s.columns_mixed);
             CHECK(s.valid_columns == valid + walked);
             CHECK(s.columns_off_sheet + walked_off_sheet == r.columns_off_sheet);
             CHECK(valid > 0);

@@ -151,3 +151,23 @@ TEST_CASE("merging a second band keeps the first band's centres; a column lit in
     CHECK(w->centres.state[0] == ColumnState::Empty);
     CHECK(w->centres.state[5] == ColumnState::Valid);
 }
+
+TEST_CASE("a seabed column at a piece's end under 3/4 as bright as its inner neighbour is mixed", "[stripe][centre]") {
+    using C = ColumnClass;
+    const std::uint8_t peaks[6] = {100, 74, 100, 75, 100, 10};
+    // Column 1 ends a piece (column 0 has no centre): 74 < 3/4 of 100.
+    CHECK(dim_seabed_end(C::None, C::Seabed, C::Seabed, peaks, 1));
+    // Column 3: exactly 3/4 of its inner neighbour (column 2, the piece continues to the left).
+    CHECK_FALSE(dim_seabed_end(C::Seabed, C::Seabed, C::None, peaks, 3));
+    // Column 1 inside a piece, or alone: not an end.
+    CHECK_FALSE(dim_seabed_end(C::Seabed, C::Seabed, C::Seabed, peaks, 1));
+    CHECK_FALSE(dim_seabed_end(C::None, C::Seabed, C::None, peaks, 1));
+    // Beside the pipe segment the neighbour has a centre: not an end either.
+    CHECK_FALSE(dim_seabed_end(C::Pipe, C::Seabed, C::Seabed, peaks, 1));
+    // The rule is for seabed columns: a dim pipe column at an end keeps its centre.
+    CHECK_FALSE(dim_seabed_end(C::Pipe, C::Pipe, C::None, peaks, 5));
+    // The inner neighbour is the one with a centre, on either side.
+    const std::uint8_t rising[3] = {10, 74, 100};
+    CHECK(dim_seabed_end(C::None, C::Seabed, C::Seabed, rising, 1));        // against column 2's 100
+    CHECK_FALSE(dim_seabed_end(C::Seabed, C::Seabed, C::None, rising, 1));  // against column 0's 10
+}

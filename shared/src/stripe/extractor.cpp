@@ -531,14 +531,26 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
     profile.pipe = pipe_search_.segment;
     profile.columns_off_sheet = pipe_search_.columns_off_sheet;
     profile.pieces_behind_seabed = pipe_search_.pieces_behind_seabed;
+    // Mixed columns at the pieces' ends lose their centre here, after the search they served
+    // (in the pass that copies the centres: on the M7 about 27,000 instructions a frame).
     std::uint16_t valid = 0;
+    std::uint16_t mixed = 0;
+    ColumnClass before = ColumnClass::None;  // the column to the left, as the search classed it
     for (std::uint16_t u = 0; u < frame.width; ++u) {
+        const ColumnClass here = profile.column_class[u];
+        const ColumnClass after = u + 1 < frame.width ? profile.column_class[u + 1] : ColumnClass::None;
+        if (dim_seabed_end(before, here, after, centres_.peak.data(), u)) {
+            profile.column_class[u] = ColumnClass::None;
+            ++mixed;
+        }
+        before = here;
         const bool is_valid = profile.column_class[u] != ColumnClass::None;
         profile.centre_v_q8[u] = is_valid ? centres_.v_q8[u] : 0;
         profile.peak[u] = is_valid ? centres_.peak[u] : 0;
         valid = static_cast<std::uint16_t>(valid + (is_valid ? 1 : 0));
     }
     profile.valid_columns = valid;
+    profile.columns_mixed = mixed;
     profile.status = valid == 0 ? StripeStatus::NotFound : pipe_search_.status;
 }
 

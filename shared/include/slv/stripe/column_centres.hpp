@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "slv/image/image_view.hpp"
+#include "slv/stripe/result.hpp"
 #include "slv/stripe/row_peaks.hpp"
 #include "slv/stripe/run_components.hpp"
 
@@ -48,5 +49,19 @@ struct ColumnScratch {
 // scene once a column, so two cross-sections there mix in another laser's light.
 void column_centres(const image::ImageView& image, RowRange region, const RunComponents& components,
                     const CentreSettings& settings, ColumnScratch& scratch, ColumnCentres& centres, bool merge = false);
+
+// A mixed column at a piece's end: column u is a seabed column whose neighbour on one side has no
+// centre and that is under 3/4 as bright as its neighbour on the other. Beside a silhouette such a
+// pixel sees the seabed stripe in part and the pipe's flank in the rest, and its centre lies rows
+// off the surface its centre sees; the profile gives it no centre. A stripe fading out over
+// columns (the fan's end, turbid water) loses far less than a quarter a column. `peaks` holds
+// the columns' brightest gray values (<= 255: the products stay < 2^10); the neighbour with a
+// centre exists (its class is not None).
+[[nodiscard]] constexpr bool dim_seabed_end(ColumnClass before, ColumnClass here, ColumnClass after, const std::uint8_t* peaks,
+                                            std::uint32_t u) {
+    if (here != ColumnClass::Seabed || (before == ColumnClass::None) == (after == ColumnClass::None)) return false;
+    const std::uint32_t inner = before == ColumnClass::None ? u + 1 : u - 1;
+    return std::uint32_t{peaks[u]} * 4U < std::uint32_t{peaks[inner]} * 3U;
+}
 
 }  // namespace slv::stripe

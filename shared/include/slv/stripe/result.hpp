@@ -112,6 +112,8 @@ struct StripeProfile {
     // Attribution::SeabedAmbiguous: centres of raised pieces off the pipe segment in the seabeds'
     // rows (either laser's seabed stripe, where the two part with roll or slope): dropped.
     std::uint16_t columns_in_open_seabeds = 0;
+    // Columns whose cross-section mixes two surfaces (extraction.md, "Mixed columns"): no centre.
+    std::uint16_t columns_mixed = 0;
     std::int32_t seabed_peak_depth_mm = 0;  // depth of the seabed peak on this sheet (attribution); 0: none
     PipeSegment pipe{};                  // valid if status is PipeFound, PipeAtImageEdge or PipeBeyondRegion
     // Columns the walk to the silhouette ends moved each end of the pipe segment outwards ([0]
