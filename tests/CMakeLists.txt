@@ -48,6 +48,9 @@ if(NOT SLV_DEVICE_BUILD)
   # Writes tests/golden/ (run by hand when the extraction's output is meant to change).
   add_executable(slv_make_golden_vectors tools/make_golden_vectors.cpp)
   target_link_libraries(slv_make_golden_vectors PRIVATE slv_test_support slv_sdk slv_shared)
+  # Writes tests/golden/protocol/ (the protocol's version 1 golden packets; docs/protocol.md).
+  add_executable(slv_make_golden_packets tools/make_golden_packets.cpp)
+  target_link_libraries(slv_make_golden_packets PRIVATE slv_shared slv_warnings)
 
   # The readers' fuzz targets, here replaying their seed corpora (the fuzz preset runs libFuzzer).
   if(NOT SLV_BUILD_FUZZERS)

@@ -51,8 +51,8 @@ TEST_CASE("encode_frame refuses a payload over the maximum and a short output", 
 TEST_CASE("parser: round trip of frames of every size class, fed byte by byte and at once", "[protocol]") {
     auto parser = std::make_unique<PacketParser>();
     std::vector<std::uint8_t> stream;
-    std::vector<std::vector<std::uint8_t>> payloads = {{}, {0xA5}, {0xA5, 0x5A, 1, 1}, std::vector<std::uint8_t>(300, 0xA5),
-                                                       std::vector<std::uint8_t>(kMaxPayloadSize, 0x5A)};
+    std::vector<std::vector<std::uint8_t>> payloads = {
+        {}, {0xA5}, {0xA5, 0x5A, 1, 1}, std::vector<std::uint8_t>(300, 0xA5), std::vector<std::uint8_t>(kMaxPayloadSize, 0x5A)};
     for (std::size_t i = 0; i < payloads.size(); ++i) {
         const auto f = frame_of(static_cast<std::uint8_t>(i + 1), static_cast<std::uint32_t>(100 + i), payloads[i]);
         stream.insert(stream.end(), f.begin(), f.end());
@@ -211,7 +211,9 @@ TEST_CASE("parser: seeded garbage with syncs and false headers between hundreds 
         collect(*parser, std::span(stream).subspan(at, n), got);
         at += n;
     }
-    parser->finish([&](const Packet& p) { got.push_back(Received{p.header.type, p.header.sequence, {p.payload.begin(), p.payload.end()}}); });
+    parser->finish([&](const Packet& p) {
+        got.push_back(Received{p.header.type, p.header.sequence, {p.payload.begin(), p.payload.end()}});
+    });
     REQUIRE(got.size() == sent.size());
     for (std::size_t i = 0; i < sent.size(); ++i) {
         INFO("packet " << i);

@@ -34,8 +34,7 @@ const char* describe(PayloadStatus status) {
     return "unknown payload status";
 }
 
-EncodeResult encode_frame(std::uint8_t type, std::uint32_t sequence, std::span<const std::uint8_t> payload,
-                          std::span<std::uint8_t> out) {
+EncodeResult encode_frame(std::uint8_t type, std::uint32_t sequence, std::span<const std::uint8_t> payload, std::span<std::uint8_t> out) {
     if (payload.size() > kMaxPayloadSize) return {FrameError::PayloadTooLarge, 0};
     const std::size_t size = kFrameOverhead + payload.size();
     if (out.size() < size) return {FrameError::OutputTooSmall, 0};

@@ -67,10 +67,10 @@ struct FrameHeader {
 // A payload's decoder's answer: which field is wrong, if one is.
 enum class PayloadStatus : std::uint8_t {
     Ok,
-    TooShort,     // fewer bytes than the layout of this version needs
-    BadValue,     // a field holds a value out of its range (an unknown enum value, a count beyond its maximum)
-    Inconsistent, // fields disagree with each other (e.g. runs overlapping or leaving the image)
-    TooLarge,     // encoding: the values need more bytes than the output holds
+    TooShort,      // fewer bytes than the layout of this version needs
+    BadValue,      // a field holds a value out of its range (an unknown enum value, a count beyond its maximum)
+    Inconsistent,  // fields disagree with each other (e.g. runs overlapping or leaving the image)
+    TooLarge,      // encoding: the values need more bytes than the output holds
 };
 
 [[nodiscard]] const char* describe(PayloadStatus status);

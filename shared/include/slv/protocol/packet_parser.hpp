@@ -29,7 +29,7 @@ struct Packet {
 };
 
 struct ParserCounters {
-    std::uint64_t bytes_skipped = 0;     // bytes not part of any accepted frame
+    std::uint64_t bytes_skipped = 0;  // bytes not part of any accepted frame
     std::uint64_t packets_accepted = 0;
     std::array<std::uint64_t, kRejectReasonCount> rejected{};  // indexed by RejectReason
 
