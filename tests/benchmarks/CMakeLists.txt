@@ -10,3 +10,7 @@ target_link_libraries(slv_bench_extraction PRIVATE slv_opencv_reference slv_sdk 
 add_executable(slv_bench_triangulation bench_triangulation.cpp)
 target_compile_definitions(slv_bench_triangulation PRIVATE SLV_REFERENCE_DIR="${SLV_REFERENCE_DIR}")
 target_link_libraries(slv_bench_triangulation PRIVATE slv_test_support slv_sdk slv_shared benchmark::benchmark slv_warnings)
+
+# Reading a recording (the reader's CRC-32 work), intact and damaged.
+add_executable(slv_bench_recording bench_recording.cpp)
+target_link_libraries(slv_bench_recording PRIVATE slv_sdk slv_shared benchmark::benchmark slv_warnings)

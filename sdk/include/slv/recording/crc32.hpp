@@ -1,28 +1,13 @@
 #pragma once
-// CRC-32 (IEEE 802.3, as zlib and PNG: reflected polynomial 0xEDB88320, init and xorout
-// 0xFFFFFFFF; check value of "123456789" is 0xCBF43926), table driven.
-#include <cstddef>
-#include <cstdint>
-#include <span>
+// The recordings' CRC-32 is the product's one implementation (shared/checksum/crc32.hpp, the
+// table-driven variant on the host); these names keep the recording code's spelling.
+#include "slv/checksum/crc32.hpp"
 
 namespace slv::recording {
 
-class Crc32 {
-public:
-    void update(std::span<const std::uint8_t> bytes);
-    [[nodiscard]] std::uint32_t value() const { return state_ ^ 0xFFFFFFFFu; }
-
-private:
-    std::uint32_t state_ = 0xFFFFFFFFu;
-};
-
-[[nodiscard]] std::uint32_t crc32(std::span<const std::uint8_t> bytes);
-
-// The bare CRC register (no initial value, no final xor) run over a stream: reg(0) = 0, then
-// crc32_register_update per byte. It is linear, so the CRC-32 of any span of the stream follows
-// from the register at the span's two ends and its length, without reading the span again
-// (the recording reader checks overlapping candidate records this way in linear time).
-[[nodiscard]] std::uint32_t crc32_register_update(std::uint32_t reg, std::span<const std::uint8_t> bytes);
-[[nodiscard]] std::uint32_t crc32_between(std::uint32_t reg_at_begin, std::uint32_t reg_at_end, std::uint64_t length);
+using checksum::crc32;
+using checksum::Crc32;
+using checksum::crc32_between;
+using checksum::crc32_register_update;
 
 }  // namespace slv::recording
