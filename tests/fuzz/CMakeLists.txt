@@ -35,7 +35,8 @@ slv_add_fuzz_target(dvl_serial 1024 slv_sdk)
 slv_add_fuzz_target(cloud 8192 slv_sdk)
 slv_add_fuzz_target(compact_table 40000 slv_shared)
 slv_add_fuzz_target(scene 16384 slv_simulator)
+slv_add_fuzz_target(packet_parser 32768 slv_shared)
 
 # Writes corpus/ anew from the product's own writers (run by hand when a format changes).
 add_executable(slv_make_fuzz_seeds make_fuzz_seeds.cpp)
-target_link_libraries(slv_make_fuzz_seeds PRIVATE slv_sdk slv_simulator)
+target_link_libraries(slv_make_fuzz_seeds PRIVATE slv_sdk slv_simulator slv_shared)

@@ -5,12 +5,16 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "slv/calibration/calibration_file.hpp"
 #include "slv/io/pgm.hpp"
 #include "slv/pointcloud/cloud_writer.hpp"
+#include "slv/protocol/feature_packet.hpp"
+#include "slv/protocol/profile_packet.hpp"
+#include "slv/protocol/telemetry_packet.hpp"
 #include "slv/recording/recording_writer.hpp"
 #include "slv/sim/navigation/dvl_protocol.hpp"
 #include "slv/sim/scene/scene_builder.hpp"
@@ -178,6 +182,58 @@ void compact_tables(const fs::path& root) {
     }
 }
 
+// The packet parser's inputs (fuzz_packet_parser.cpp): first byte even, a byte stream of framed
+// feature, profile and telemetry packets with garbage and a false header between them; first byte
+// odd, the same payloads as records (type u8, length u16, payload) the target frames itself.
+void packet_streams(const fs::path& root) {
+    namespace p = slv::protocol;
+    const fs::path dir = folder(root, "packet_parser");
+    std::vector<std::pair<p::PacketType, std::vector<std::uint8_t>>> payloads;
+    p::FeaturePacket feature;
+    feature.frame_sequence = 12;
+    feature.exposure_start_us = 1'000'000'133'332;
+    feature.exposure_us = 2000;
+    feature.frame_status = slv::stripe::FrameStatus::FeaturesFound;
+    feature.stripe_status = {slv::stripe::StripeStatus::PipeFound, slv::stripe::StripeStatus::PipeFound};
+    feature.boundary = {{300 * 256, 420 * 256}, {900 * 256, 424 * 256}, {310 * 256, 610 * 256}, {905 * 256, 612 * 256}};
+    feature.centroid = {604 * 256, 516 * 256};
+    feature.pose_present = true;
+    feature.pose = {12 << 16, -3 << 16, 700 << 16, 1000};
+    std::vector<std::uint8_t> bytes(p::kMaxPayloadSize);
+    payloads.emplace_back(p::PacketType::Feature, std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(p::encode_feature_payload(feature, bytes).size)));
+    auto profile = std::make_unique<p::ProfilePacket>();
+    profile->frame_sequence = 12;
+    profile->stripe_status = slv::stripe::StripeStatus::PipeFound;
+    for (int u = 100; u < 700; ++u) {
+        profile->column_class[static_cast<std::size_t>(u)] = u > 300 && u < 500 ? slv::stripe::ColumnClass::Pipe : slv::stripe::ColumnClass::Seabed;
+        profile->centre_v_q8[static_cast<std::size_t>(u)] = 420 * 256 + (u - 100) * 9 + (u > 300 && u < 500 ? -900 : 0);
+        profile->peak[static_cast<std::size_t>(u)] = static_cast<std::uint8_t>(120 + u % 100);
+    }
+    payloads.emplace_back(p::PacketType::Profile, std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(p::encode_profile_payload(*profile, bytes).size)));
+    p::TelemetryPacket telemetry;
+    telemetry.frames_seen = 900;
+    telemetry.frames_extracted = 899;
+    telemetry.frames_dropped[1] = 1;
+    telemetry.tables[0] = {p::TableState::Loaded, slv::triangulation::CompactTableProblem::None, 0x1234ABCDu};
+    telemetry.tables[1] = {p::TableState::Refused, slv::triangulation::CompactTableProblem::BadChecksum, 0};
+    payloads.emplace_back(p::PacketType::Telemetry, std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(p::encode_telemetry_payload(telemetry, bytes).size)));
+
+    std::vector<std::uint8_t> stream = {0};
+    std::vector<std::uint8_t> records = {1};
+    std::vector<std::uint8_t> frame(p::kMaxFrameSize);
+    std::uint32_t sequence = 0;
+    for (const auto& [type, payload] : payloads) {
+        const p::EncodeResult r = p::encode_frame(static_cast<std::uint8_t>(type), sequence++, payload, frame);
+        stream.insert(stream.end(), {0x13, 0xA5, 0x5A, 0x01, 0x02, 0x40, 0x00});  // garbage and a false header
+        stream.insert(stream.end(), frame.begin(), frame.begin() + static_cast<std::ptrdiff_t>(r.size));
+        records.insert(records.end(), {static_cast<std::uint8_t>(static_cast<std::uint8_t>(type) | 0x80), static_cast<std::uint8_t>(payload.size()),
+                                       static_cast<std::uint8_t>(payload.size() >> 8)});
+        records.insert(records.end(), payload.begin(), payload.end());
+    }
+    write_bytes(dir / "stream.bin", stream);
+    write_bytes(dir / "records.bin", records);
+}
+
 void scenes(const fs::path& root) {
     const fs::path dir = folder(root, "scene");
     for (const auto& name : slv::sim::scene::preset_names()) {
@@ -200,6 +256,7 @@ int main(int argc, char** argv) {
         dvl_lines(root);
         clouds(root);
         compact_tables(root);
+        packet_streams(root);
         scenes(root);
     } catch (const std::exception& e) {
         std::cerr << "slv_make_fuzz_seeds: " << e.what() << "\n";
