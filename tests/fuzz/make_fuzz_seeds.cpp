@@ -200,23 +200,31 @@ void packet_streams(const fs::path& root) {
     feature.pose_present = true;
     feature.pose = {12 << 16, -3 << 16, 700 << 16, 1000};
     std::vector<std::uint8_t> bytes(p::kMaxPayloadSize);
-    payloads.emplace_back(p::PacketType::Feature, std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(p::encode_feature_payload(feature, bytes).size)));
+    payloads.emplace_back(p::PacketType::Feature,
+                          std::vector<std::uint8_t>(
+                              bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(p::encode_feature_payload(feature, bytes).size)));
     auto profile = std::make_unique<p::ProfilePacket>();
     profile->frame_sequence = 12;
     profile->stripe_status = slv::stripe::StripeStatus::PipeFound;
     for (int u = 100; u < 700; ++u) {
-        profile->column_class[static_cast<std::size_t>(u)] = u > 300 && u < 500 ? slv::stripe::ColumnClass::Pipe : slv::stripe::ColumnClass::Seabed;
+        profile->column_class[static_cast<std::size_t>(u)] =
+            u > 300 && u < 500 ? slv::stripe::ColumnClass::Pipe : slv::stripe::ColumnClass::Seabed;
         profile->centre_v_q8[static_cast<std::size_t>(u)] = 420 * 256 + (u - 100) * 9 + (u > 300 && u < 500 ? -900 : 0);
         profile->peak[static_cast<std::size_t>(u)] = static_cast<std::uint8_t>(120 + u % 100);
     }
-    payloads.emplace_back(p::PacketType::Profile, std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(p::encode_profile_payload(*profile, bytes).size)));
+    payloads.emplace_back(p::PacketType::Profile,
+                          std::vector<std::uint8_t>(
+                              bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(p::encode_profile_payload(*profile, bytes).size)));
     p::TelemetryPacket telemetry;
     telemetry.frames_seen = 900;
     telemetry.frames_extracted = 899;
     telemetry.frames_dropped[1] = 1;
     telemetry.tables[0] = {p::TableState::Loaded, slv::triangulation::CompactTableProblem::None, 0x1234ABCDu};
     telemetry.tables[1] = {p::TableState::Refused, slv::triangulation::CompactTableProblem::BadChecksum, 0};
-    payloads.emplace_back(p::PacketType::Telemetry, std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(p::encode_telemetry_payload(telemetry, bytes).size)));
+    payloads.emplace_back(
+        p::PacketType::Telemetry,
+        std::vector<std::uint8_t>(bytes.begin(),
+                                  bytes.begin() + static_cast<std::ptrdiff_t>(p::encode_telemetry_payload(telemetry, bytes).size)));
 
     std::vector<std::uint8_t> stream = {0};
     std::vector<std::uint8_t> records = {1};
@@ -226,8 +234,8 @@ void packet_streams(const fs::path& root) {
         const p::EncodeResult r = p::encode_frame(static_cast<std::uint8_t>(type), sequence++, payload, frame);
         stream.insert(stream.end(), {0x13, 0xA5, 0x5A, 0x01, 0x02, 0x40, 0x00});  // garbage and a false header
         stream.insert(stream.end(), frame.begin(), frame.begin() + static_cast<std::ptrdiff_t>(r.size));
-        records.insert(records.end(), {static_cast<std::uint8_t>(static_cast<std::uint8_t>(type) | 0x80), static_cast<std::uint8_t>(payload.size()),
-                                       static_cast<std::uint8_t>(payload.size() >> 8)});
+        records.insert(records.end(), {static_cast<std::uint8_t>(static_cast<std::uint8_t>(type) | 0x80),
+                                       static_cast<std::uint8_t>(payload.size()), static_cast<std::uint8_t>(payload.size() >> 8)});
         records.insert(records.end(), payload.begin(), payload.end());
     }
     write_bytes(dir / "stream.bin", stream);
