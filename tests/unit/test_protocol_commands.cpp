@@ -7,12 +7,14 @@
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "golden_io.hpp"
 #include "slv/protocol/command_dispatcher.hpp"
 #include "slv/protocol/commands.hpp"
 #include "slv/protocol/setting_ids.hpp"
@@ -317,6 +319,25 @@ TEST_CASE("settings ids: every field of ExtractionSettings is in the table once"
     CHECK(find_setting(static_cast<std::uint8_t>(SettingId::ImageWidth))->get(defaults) == defaults.image_width);
     CHECK(find_setting(static_cast<std::uint8_t>(SettingId::MinPeakExcess))->get(defaults) == defaults.min_peak_excess);
     CHECK(find_setting(static_cast<std::uint8_t>(SettingId::MinPipeHeightMm))->get(defaults) == defaults.min_pipe_height_mm);
+}
+
+TEST_CASE("settings ids: the table in docs/protocol-commands.md is the code's", "[protocol][settings][docs]") {
+    std::string doc;
+    REQUIRE(test::golden::read_text(std::string(SLV_GOLDEN_DIR) + "/../../docs/protocol-commands.md", doc));
+    const std::string begin = "<!-- settings-table-begin -->\n";
+    const std::size_t from = doc.find(begin);
+    const std::size_t to = doc.find("<!-- settings-table-end -->");
+    REQUIRE(from != std::string::npos);
+    REQUIRE(to != std::string::npos);
+    std::string expected = "| id | field | type | range |\n| --- | --- | --- | --- |\n";
+    for (const SettingField& field : setting_fields()) {
+        char row[120];
+        std::snprintf(row, sizeof row, "| %u | `%s` | u%u | %lu..%lu |\n", static_cast<unsigned>(field.id), field.name,
+                      static_cast<unsigned>(field.bytes) * 8U, static_cast<unsigned long>(field.min),
+                      static_cast<unsigned long>(field.max));
+        expected += row;
+    }
+    CHECK(doc.substr(from + begin.size(), to - from - begin.size()) == expected);
 }
 
 TEST_CASE("settings over commands: every field set, read back one by one and all at once", "[protocol][settings]") {
