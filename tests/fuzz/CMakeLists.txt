@@ -34,6 +34,7 @@ slv_add_fuzz_target(dvl_json 4096 slv_sdk)
 slv_add_fuzz_target(dvl_serial 1024 slv_sdk)
 slv_add_fuzz_target(cloud 8192 slv_sdk)
 slv_add_fuzz_target(compact_table 40000 slv_shared)
+slv_add_fuzz_target(commands 4096 slv_shared)
 slv_add_fuzz_target(scene 16384 slv_simulator)
 
 # Writes corpus/ anew from the product's own writers (run by hand when a format changes).

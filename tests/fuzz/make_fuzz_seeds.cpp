@@ -1,6 +1,7 @@
 // Writes the fuzzers' seed corpora (tests/fuzz/corpus/<target>/): small, valid inputs of every
 // reader, made by the product's own writers, so that the fuzzers start from files a user has.
 // Run by hand when a format changes:  slv_make_fuzz_seeds tests/fuzz/corpus
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -9,8 +10,10 @@
 #include <vector>
 
 #include "slv/calibration/calibration_file.hpp"
+#include "slv/checksum/crc32.hpp"
 #include "slv/io/pgm.hpp"
 #include "slv/pointcloud/cloud_writer.hpp"
+#include "slv/protocol/commands.hpp"
 #include "slv/recording/recording_writer.hpp"
 #include "slv/sim/navigation/dvl_protocol.hpp"
 #include "slv/sim/scene/scene_builder.hpp"
@@ -178,6 +181,59 @@ void compact_tables(const fs::path& root) {
     }
 }
 
+// Command packets as the fuzz target reads them: type, u16 length, payload; a session that sets a
+// setting, uploads a small table in chunks and syncs time.
+void commands(const fs::path& root) {
+    using namespace slv::protocol;
+    const fs::path dir = folder(root, "commands");
+    const auto packet = [](std::vector<std::uint8_t>& out, const Command& command) {
+        std::uint8_t payload[kMaxCommandPayload];
+        const std::size_t n = encode_command(command, payload);
+        out.push_back(static_cast<std::uint8_t>(command.type));
+        out.push_back(static_cast<std::uint8_t>(n));
+        out.push_back(static_cast<std::uint8_t>(n >> 8));
+        out.insert(out.end(), payload, payload + n);
+    };
+    std::vector<std::uint8_t> session;
+    Command c;
+    c.type = CommandType::GetDeviceInfo;
+    packet(session, c);
+    c.type = CommandType::SetSetting;
+    c.set_setting = SetSettingCommand{static_cast<std::uint8_t>(SettingId::MinContrast), 20};
+    packet(session, c);
+    c.type = CommandType::GetAllSettings;
+    packet(session, c);
+    c.type = CommandType::StartStreaming;
+    c.start_streaming.streams = kStreamFeatures;
+    packet(session, c);
+    c.type = CommandType::TimeSync;
+    c.time_sync.host_sequence = 1;
+    packet(session, c);
+    write_bytes(dir / "session.bin", session);
+
+    slv::triangulation::CompactTableSettings coarse;
+    coarse.step_u_log2 = 6;
+    coarse.step_v_log2 = 6;
+    const slv::triangulation::ExactSheetModel model(slv::calibration::default_calibration().geometry);
+    const std::vector<std::uint8_t> table = slv::triangulation::serialise(slv::triangulation::build_compact_table(model, 0, coarse));
+    std::vector<std::uint8_t> upload;
+    c.type = CommandType::TableBegin;
+    c.table_begin = TableBeginCommand{0, static_cast<std::uint32_t>(table.size()), slv::checksum::crc32(table)};
+    packet(upload, c);
+    for (std::size_t at = 0; at < table.size(); at += kMaxChunkBytes) {
+        c.type = CommandType::TableChunk;
+        c.table_chunk.offset = static_cast<std::uint32_t>(at);
+        c.table_chunk.length = static_cast<std::uint16_t>(std::min(kMaxChunkBytes, table.size() - at));
+        std::copy(table.begin() + static_cast<std::ptrdiff_t>(at), table.begin() + static_cast<std::ptrdiff_t>(at + c.table_chunk.length),
+                  c.table_chunk.bytes);
+        packet(upload, c);
+    }
+    c.type = CommandType::TableCommit;
+    c.table_commit.laser = 0;
+    packet(upload, c);
+    write_bytes(dir / "upload.bin", upload);
+}
+
 void scenes(const fs::path& root) {
     const fs::path dir = folder(root, "scene");
     for (const auto& name : slv::sim::scene::preset_names()) {
@@ -200,6 +256,7 @@ int main(int argc, char** argv) {
         dvl_lines(root);
         clouds(root);
         compact_tables(root);
+        commands(root);
         scenes(root);
     } catch (const std::exception& e) {
         std::cerr << "slv_make_fuzz_seeds: " << e.what() << "\n";

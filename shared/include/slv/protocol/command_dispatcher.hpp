@@ -40,6 +40,8 @@ struct DeviceState {
 // payload into `out` and its packet type into `reply_packet_type`; returns its size. A type
 // outside the command range is not a command: no reply (0, reply_packet_type 0); 0 also if `out`
 // is too small for the reply (kMaxReplyPayload always suffices).
+// Not reentrant: the decoded command and its reply are kept in static scratch (552 + 464 bytes on x86-64),
+// not on the stack; the firmware handles one command at a time.
 [[nodiscard]] std::size_t handle_packet(std::uint8_t type, std::span<const std::uint8_t> payload, std::uint64_t receive_us,
                                         DeviceState& state, std::span<std::uint8_t> out, std::uint8_t& reply_packet_type);
 
