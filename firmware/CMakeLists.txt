@@ -8,7 +8,9 @@ include(SlvQemu)
 target_compile_options(slv_shared PRIVATE -mgeneral-regs-only)
 
 add_subdirectory(board/mps2_an500)
+add_subdirectory(core)
 add_subdirectory(core_image)
+add_subdirectory(qemu_image)
 add_subdirectory(checks)
 
 # size-report.txt in the build directory, on every build; fails the build over budget.
@@ -19,3 +21,12 @@ add_custom_target(size-report ALL
   COMMENT "Size report and firmware budgets"
   VERBATIM)
 add_dependencies(size-report slv_shared slv_core_image)
+
+# The frame-loop firmware image under the same budgets.
+add_custom_target(size-report-firmware-qemu ALL
+  COMMAND ${CMAKE_COMMAND} -DSIZE=${SLV_ARM_SIZE} -DLIB=$<TARGET_FILE:slv_firmware_core>
+          -DELF=$<TARGET_FILE:slv_firmware_qemu> -DOUT=${CMAKE_BINARY_DIR}/size-report-firmware-qemu.txt
+          -DFLASH_BUDGET=262144 -DRAM_BUDGET=524288 -P ${PROJECT_SOURCE_DIR}/cmake/SizeReport.cmake
+  COMMENT "Size report and firmware budgets: slv_firmware_qemu"
+  VERBATIM)
+add_dependencies(size-report-firmware-qemu slv_firmware_core slv_firmware_qemu)

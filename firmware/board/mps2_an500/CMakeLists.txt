@@ -26,3 +26,11 @@ target_link_options(slv_board_image INTERFACE
   -Wl,-Map=$<TARGET_PROPERTY:BINARY_DIR>/$<TARGET_PROPERTY:NAME>.map)
 set_property(TARGET slv_board_image PROPERTY INTERFACE_LINK_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/image.ld ${CMAKE_CURRENT_SOURCE_DIR}/sections.ld ${CMAKE_CURRENT_SOURCE_DIR}/memory.ld)
+
+# The port of the board interface (board/board.hpp) for the firmware image: UART0 link, timer 0
+# time base, CMSDK watchdog, frames and tables from host files through semihosting. An object
+# library, so that the interrupt handlers it defines always replace the vector table's weak ones.
+add_library(slv_board_mps2_port OBJECT
+  uart_link.cpp timer_clock.cpp cmsdk_watchdog.cpp host_files.cpp host_camera.cpp host_table_storage.cpp cxx_runtime.cpp)
+target_compile_options(slv_board_mps2_port PRIVATE --specs=nano.specs -mgeneral-regs-only)
+target_link_libraries(slv_board_mps2_port PRIVATE slv_shared slv_warnings slv_embedded_rules)

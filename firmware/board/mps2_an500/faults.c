@@ -85,3 +85,8 @@ __attribute__((naked)) void slv_fault_entry(void) {
         "mrsne r0, psp\n"
         "b slv_fault_report\n");
 }
+
+// Handlers a device driver may provide (the firmware image's watchdog and time base); weak
+// aliases of the fault entry, so that a program without that driver reports the exception.
+void slv_board_nmi_handler(void) __attribute__((weak, alias("slv_fault_entry")));
+void slv_board_timer0_handler(void) __attribute__((weak, alias("slv_fault_entry")));

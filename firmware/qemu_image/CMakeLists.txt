@@ -1,0 +1,29 @@
+# slv_firmware_qemu: the frame-loop firmware image for QEMU's mps2-an500 (no heap, no exceptions).
+add_executable(slv_firmware_qemu main.cpp)
+target_link_libraries(slv_firmware_qemu PRIVATE slv_board_mps2_port slv_firmware_core slv_shared slv_board_image
+                                                slv_warnings slv_embedded_rules)
+
+add_custom_command(TARGET slv_firmware_qemu POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -DNM=${SLV_ARM_NM} -DELF=$<TARGET_FILE:slv_firmware_qemu>
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckNoHeapNoThrow.cmake
+  VERBATIM)
+
+if(NOT SLV_BUILD_TESTS)
+  return()
+endif()
+
+add_test(NAME check_no_heap_no_throw_firmware_qemu
+         COMMAND ${CMAKE_COMMAND} -DNM=${SLV_ARM_NM} -DELF=$<TARGET_FILE:slv_firmware_qemu>
+                 -P ${PROJECT_SOURCE_DIR}/cmake/CheckNoHeapNoThrow.cmake)
+set_tests_properties(check_no_heap_no_throw_firmware_qemu PROPERTIES LABELS build-check)
+
+# The image's tests under QEMU (tests/*.sh; each names what it checks). -icount shift=1: the
+# guest's clock advances 2 ns per instruction, so that times and overruns are deterministic.
+set(fw_test ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+set(fw_env SLV_RUN_M7=${SLV_QEMU_RUN_M7} SLV_FIRMWARE_ELF=$<TARGET_FILE:slv_firmware_qemu> SLV_GOLDEN_DIR=${PROJECT_SOURCE_DIR}/tests/golden
+           SLV_EXPECT_RESULT=${SLV_EXPECT_RESULT})
+function(slv_add_firmware_test name script)
+  add_test(NAME ${name} COMMAND bash ${fw_test}/${script} ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS "m7;firmware" TIMEOUT 600 ENVIRONMENT "${fw_env}")
+endfunction()
+slv_add_firmware_test(firmware_uart_tx_m7 uart_tx.sh)

@@ -1,0 +1,398 @@
+// The firmware image for QEMU's mps2-an500: the frame loop (firmware/core/) on the board port
+// (board/mps2_an500/), with frames and tables from host files and the link on UART0. No heap, no
+// exceptions. The semihosting command line picks what it does (docs/firmware.md):
+//   run [--period us] [--watchdog us] [--stall stage sequence us] <case.expected>...
+//       the frame loop over golden cases (their settings, tables and frame; a case named k times
+//       in a row is k frames of one stream), results as text on the UART, telemetry on stderr
+//   uart-pattern <records>   sends records of an 8-digit number and 256 bytes ((b + k) mod 256)
+//   uart-echo <bytes>        sends back every byte received until <bytes> have been echoed
+//   time-base                checks the 64-bit microsecond clock against a second timer
+// Exit status 0 on success; 2 for a bad command line or a refused case; 3 the watchdog expired.
+#include <array>
+#include <cstdint>
+#include <cstring>
+
+#include "../../tests/unit/golden_io.hpp"  // SLV_GOLDEN_SETTINGS: the golden files' setting names
+#include "../board/mps2_an500/board.h"
+#include "../board/mps2_an500/cmsdk.hpp"
+#include "../board/mps2_an500/cmsdk_watchdog.hpp"
+#include "../board/mps2_an500/host_camera.hpp"
+#include "../board/mps2_an500/host_files.hpp"
+#include "../board/mps2_an500/host_table_storage.hpp"
+#include "../board/mps2_an500/timer_clock.hpp"
+#include "../board/mps2_an500/uart_link.hpp"
+#include "../core/frame_loop.hpp"
+#include "../core/result_text_sink.hpp"
+
+namespace mps2 = slv::board::mps2;
+using slv::firmware::Stage;
+
+// The camera's frame buffer in external RAM (NOLOAD: nothing loads or zeroes it).
+[[gnu::section(".ext_ram.frame")]] alignas(32) std::uint8_t slv_frame_buffer[slv::image::kMaxHeight * slv::image::kMaxWidth];
+
+namespace {
+
+mps2::UartLink uart{mps2::uart::kUart0};
+mps2::HostFileCamera camera;
+mps2::HostTableStorage storage;
+slv::board::Board board{camera, uart, mps2::timer_clock(), storage, mps2::cmsdk_watchdog()};
+slv::firmware::ResultTextSink sink{uart};
+slv::firmware::FrameLoop loop{board, sink, nullptr};
+
+// ---- stderr text (semihosting), no C library
+class Line {
+public:
+    Line& text(const char* s) {
+        while (*s != '\0' && used_ + 1 < sizeof buffer_) buffer_[used_++] = *s++;
+        return *this;
+    }
+    Line& number(std::uint64_t value) {
+        char digits[21];
+        int n = 0;
+        do {
+            digits[n++] = static_cast<char>('0' + value % 10u);
+            value /= 10u;
+        } while (value != 0u);
+        while (n > 0 && used_ + 1 < sizeof buffer_) buffer_[used_++] = digits[--n];
+        return *this;
+    }
+    void put() {
+        text("\n");
+        buffer_[used_] = '\0';
+        slv_board_puts(buffer_);
+        used_ = 0;
+    }
+
+private:
+    char buffer_[200] = {};
+    std::size_t used_ = 0;
+};
+
+bool parse_number(const char* s, std::uint32_t& out) {
+    std::uint64_t v = 0;
+    if (*s == '\0') return false;
+    for (; *s != '\0'; ++s) {
+        if (*s < '0' || *s > '9') return false;
+        v = v * 10u + static_cast<std::uint64_t>(*s - '0');
+        if (v > 0xFFFFFFFFu) return false;
+    }
+    out = static_cast<std::uint32_t>(v);
+    return true;
+}
+
+int fail(const char* what, const char* detail = "") {
+    Line().text("slv_firmware_qemu: ").text(what).text(detail).put();
+    return 2;
+}
+
+void print_telemetry(const slv::firmware::TelemetryCounters& t) {
+    Line().text("telemetry frames_seen ").number(t.frames_seen).put();
+    Line().text("telemetry frames_extracted ").number(t.frames_extracted).put();
+    Line().text("telemetry frames_with_features ").number(t.frames_with_features).put();
+    Line().text("telemetry frames_with_pose ").number(t.frames_with_pose).put();
+    Line().text("telemetry frames_emitted ").number(t.frames_emitted).put();
+    for (int r = 0; r < slv::firmware::kDropReasonCount; ++r) {
+        Line()
+            .text("telemetry dropped ")
+            .number(static_cast<unsigned>(r))
+            .text(" ")
+            .number(t.dropped[static_cast<std::size_t>(r)])
+            .text(" (")
+            .text(describe(static_cast<slv::firmware::DropReason>(r)))
+            .text(")")
+            .put();
+    }
+    for (int s = 0; s < slv::firmware::kStageCount; ++s) {
+        const auto& st = t.stages[static_cast<std::size_t>(s)];
+        Line()
+            .text("telemetry stage ")
+            .text(describe(static_cast<Stage>(s)))
+            .text(" last_us ")
+            .number(st.last_us)
+            .text(" worst_us ")
+            .number(st.worst_us)
+            .text(" overruns ")
+            .number(st.overruns)
+            .put();
+    }
+    Line().text("telemetry loop_last_us ").number(t.loop_last_us).text(" loop_worst_us ").number(t.loop_worst_us).put();
+    Line().text("telemetry frame_overruns ").number(t.frame_overruns).put();
+    Line().text("telemetry watchdog_expiries ").number(t.watchdog_expiries).put();
+    Line()
+        .text("telemetry link_bytes_out ")
+        .number(t.link_bytes_out)
+        .text(" link_bytes_in ")
+        .number(t.link_bytes_in)
+        .text(" link_write_refused ")
+        .number(t.link_write_refused)
+        .text(" link_bytes_lost_in ")
+        .number(t.link_bytes_lost_in)
+        .put();
+    for (int laser = 0; laser < 2; ++laser) {
+        const auto& tb = t.tables[static_cast<std::size_t>(laser)];
+        Line()
+            .text("telemetry table ")
+            .number(static_cast<unsigned>(laser))
+            .text(" loaded ")
+            .number(tb.loaded ? 1 : 0)
+            .text(" storage ")
+            .text(describe(tb.storage))
+            .text(" check ")
+            .text(describe(tb.problem))
+            .put();
+    }
+}
+
+// ---- golden cases: settings, table and frame names from the head of a .expected file
+struct GoldenCase {
+    slv::firmware::LoopSettings settings{};
+    char frame[256] = {};
+    char tables[2][256] = {};
+};
+
+std::array<char, 4096> text_buffer{};
+// Holds every frame path of one stream (the same path repeated).
+const char* stream_paths[mps2::HostFileCamera::kMaxFrames] = {};
+
+bool directory_join(char* out, std::size_t capacity, const char* file_path, const char* name) {
+    const char* slash = std::strrchr(file_path, '/');
+    const std::size_t dir = slash == nullptr ? 0 : static_cast<std::size_t>(slash - file_path + 1);
+    const std::size_t name_length = std::strlen(name);
+    if (dir + name_length + 1 > capacity) return false;
+    std::memcpy(out, file_path, dir);
+    std::memcpy(out + dir, name, name_length + 1);
+    return true;
+}
+
+// The word after `key` at the start of a line, copied into `out`; false if missing.
+bool word_after(const char* text, const char* key, int index, char* out, std::size_t capacity) {
+    const char* at = std::strstr(text, key);
+    if (at == nullptr) return false;
+    at += std::strlen(key);
+    for (int i = 0; i <= index; ++i) {
+        while (*at == ' ') ++at;
+        const char* end = at;
+        while (*end != '\0' && *end != ' ' && *end != '\n') ++end;
+        if (end == at) return false;
+        if (i == index) {
+            const auto n = static_cast<std::size_t>(end - at);
+            if (n + 1 > capacity) return false;
+            std::memcpy(out, at, n);
+            out[n] = '\0';
+        }
+        at = end;
+    }
+    return true;
+}
+
+const char* read_case(const char* path, GoldenCase& c) {
+    mps2::HostFile file;
+    if (!file.open(path, mps2::HostFile::Mode::ReadBinary)) return "cannot open the case file ";
+    const long n = file.read(std::span<std::uint8_t>(reinterpret_cast<std::uint8_t*>(text_buffer.data()), text_buffer.size() - 1));
+    if (n <= 0) return "cannot read the case file ";
+    text_buffer[static_cast<std::size_t>(n)] = '\0';
+    const char* text = text_buffer.data();
+    char name[200];
+    // Frames of the golden folder only ("golden:<file>"); reference frames are not here.
+    if (!word_after(text, "\nframe golden:", 0, name, sizeof name) || !directory_join(c.frame, sizeof c.frame, path, name)) {
+        return "no golden frame named in ";
+    }
+    for (int k = 0; k < 2; ++k) {
+        if (!word_after(text, "\ntables ", k, name, sizeof name) || !directory_join(c.tables[k], sizeof c.tables[k], path, name)) {
+            return "no sheet tables named in ";
+        }
+    }
+    int found = 0;
+    char value_text[24];
+    std::uint32_t value = 0;
+#define SLV_READ_SETTING(field)                                                                                           \
+    if (word_after(text, "\nsetting " #field " ", 0, value_text, sizeof value_text) && parse_number(value_text, value)) { \
+        c.settings.extraction.field = static_cast<decltype(c.settings.extraction.field)>(value);                          \
+        ++found;                                                                                                          \
+    }
+    SLV_GOLDEN_SETTINGS(SLV_READ_SETTING)
+#undef SLV_READ_SETTING
+    if (found != slv::test::golden::kGoldenSettingCount) return "a setting is missing in ";
+    return nullptr;
+}
+
+int run(int argc, const char** argv) {
+    std::uint32_t period_us = 0;  // 0: frames unpaced (every file a frame)
+    std::uint32_t watchdog_us = 0;
+    int i = 0;
+    for (; i < argc && argv[i][0] == '-'; ++i) {
+        std::uint32_t stall_sequence = 0;
+        std::uint32_t stall_us = 0;
+        if (std::strcmp(argv[i], "--period") == 0 && i + 1 < argc && parse_number(argv[i + 1], period_us)) {
+            ++i;
+        } else if (std::strcmp(argv[i], "--watchdog") == 0 && i + 1 < argc && parse_number(argv[i + 1], watchdog_us)) {
+            ++i;
+        } else if (std::strcmp(argv[i], "--stall") == 0 && i + 3 < argc && parse_number(argv[i + 2], stall_sequence) &&
+                   parse_number(argv[i + 3], stall_us)) {
+            int stage = -1;
+            for (int s = 0; s < slv::firmware::kStageCount; ++s) {
+                if (std::strcmp(argv[i + 1], describe(static_cast<Stage>(s))) == 0) stage = s;
+            }
+            if (stage < 0) return fail("--stall: unknown stage ", argv[i + 1]);
+            loop.inject_stall(static_cast<Stage>(stage), stall_sequence, stall_us);
+            i += 3;
+        } else {
+            return fail("bad option ", argv[i]);
+        }
+    }
+    if (i == argc) return fail("run: no case files");
+    bool watchdog_started = false;
+    static GoldenCase golden;
+    while (i < argc) {
+        const char* path = argv[i];
+        int frames = 0;
+        while (i < argc && std::strcmp(argv[i], path) == 0 && frames < mps2::HostFileCamera::kMaxFrames) {
+            ++frames;
+            ++i;
+        }
+        golden = GoldenCase{};
+        if (const char* problem = read_case(path, golden)) return fail(problem, path);
+        if (period_us > 0) golden.settings.frame_period_us = period_us;
+        if (watchdog_us > 0) golden.settings.watchdog_timeout_us = watchdog_us;
+        for (int f = 0; f < frames; ++f) stream_paths[f] = golden.frame;
+        storage.init(golden.tables[0], golden.tables[1]);
+        const slv::stripe::SettingsCheck check = loop.configure(golden.settings);
+        if (!check.ok) {
+            Line().text("slv_firmware_qemu: ").text(path).text(": refused ").text(check.field).text(": ").text(check.reason).put();
+            return 2;
+        }
+        if (!watchdog_started) {
+            loop.start_watchdog([](const slv::firmware::TelemetryCounters& t) { print_telemetry(t); });
+            watchdog_started = true;
+        }
+        camera.init(mps2::timer_clock(), stream_paths, frames, slv_frame_buffer, period_us, 0);
+        while (loop.step() != slv::firmware::StepResult::EndOfStream) {
+        }
+        if (camera.last_problem() != mps2::PgmProblem::None) {
+            Line().text("camera: ").text(camera.last_path()).text(": ").text(describe(camera.last_problem())).put();
+        }
+    }
+    uart.flush();
+    print_telemetry(loop.telemetry());
+    return 0;
+}
+
+int uart_pattern(std::uint32_t records) {
+    std::array<std::uint8_t, 264> record{};
+    const std::uint64_t start = mps2::timer_clock().now_us();
+    for (std::uint32_t k = 0; k < records; ++k) {
+        std::uint32_t v = k;
+        for (int d = 7; d >= 0; --d) {
+            record[static_cast<std::size_t>(d)] = static_cast<std::uint8_t>('0' + v % 10u);
+            v /= 10u;
+        }
+        for (std::size_t b = 0; b < 256; ++b) record[8 + b] = static_cast<std::uint8_t>(b + k);
+        std::size_t sent = 0;
+        while (sent < record.size()) {
+            sent += uart.write(std::span<const std::uint8_t>(record.data() + sent, record.size() - sent));
+        }
+    }
+    uart.flush();
+    const std::uint64_t us = mps2::timer_clock().now_us() - start;
+    const std::uint64_t bytes = std::uint64_t{records} * record.size();
+    Line()
+        .text("uart-pattern bytes ")
+        .number(bytes)
+        .text(" device_us ")
+        .number(us)
+        .text(" bytes_per_s ")
+        .number(us > 0 ? bytes * 1'000'000u / us : 0)
+        .put();
+    return uart.counters().bytes_out == bytes ? 0 : 1;
+}
+
+int uart_echo(std::uint32_t count) {
+    std::array<std::uint8_t, 64> buffer{};
+    std::uint32_t echoed = 0;
+    std::uint64_t last = mps2::timer_clock().now_us();
+    while (echoed < count) {
+        const std::size_t n = uart.read(std::span<std::uint8_t>(buffer.data(), count - echoed < 64 ? count - echoed : 64));
+        if (n == 0) {
+            if (mps2::timer_clock().now_us() - last > 10'000'000u) {
+                Line().text("uart-echo: nothing received for 10 s, echoed ").number(echoed).put();
+                return 1;
+            }
+            continue;
+        }
+        last = mps2::timer_clock().now_us();
+        std::size_t sent = 0;
+        while (sent < n) sent += uart.write(std::span<const std::uint8_t>(buffer.data() + sent, n - sent));
+        echoed += static_cast<std::uint32_t>(n);
+    }
+    uart.flush();
+    const slv::board::LinkCounters c = uart.counters();
+    Line().text("uart-echo bytes ").number(echoed).text(" lost ").number(c.bytes_lost_in).put();
+    return c.bytes_lost_in == 0 ? 0 : 1;
+}
+
+// The clock against timer 1 counting raw 25 MHz ticks down from 2^32 - 1 (no interrupt): over
+// many of the clock's short periods, with interrupts on and with them masked across a reload.
+int time_base() {
+    auto& clock = mps2::timer_clock();
+    clock.init(100);  // 100 us periods: many reloads in a short run
+    auto& t1 = mps2::reg(mps2::timer::kTimer1, mps2::timer::kValue);
+    mps2::reg(mps2::timer::kTimer1, mps2::timer::kCtrl) = 0;
+    mps2::reg(mps2::timer::kTimer1, mps2::timer::kReload) = 0xFFFFFFFFu;
+    mps2::reg(mps2::timer::kTimer1, mps2::timer::kValue) = 0xFFFFFFFFu;
+    mps2::reg(mps2::timer::kTimer1, mps2::timer::kCtrl) = mps2::timer::kCtrlEnable;
+    const std::uint32_t raw_start = t1;
+    const std::uint64_t start = clock.now_us();
+    std::uint64_t previous = start;
+    std::uint32_t backwards = 0;
+    std::uint32_t reads = 0;
+    int worst_error_us = 0;
+    for (int round = 0; round < 40; ++round) {
+        const bool masked = round % 2 == 1;
+        if (masked) __asm volatile("cpsid i" ::: "memory");
+        const std::uint64_t round_end = clock.now_us() + (masked ? 90 : 500);  // masked: under one period
+        for (std::uint64_t now = clock.now_us(); now < round_end; now = clock.now_us()) {
+            backwards += now < previous ? 1u : 0u;
+            previous = now;
+            ++reads;
+        }
+        const std::uint32_t raw = t1;
+        const std::uint64_t now = clock.now_us();
+        if (masked) __asm volatile("cpsie i" ::: "memory");
+        const auto raw_us = static_cast<std::int64_t>((raw_start - raw) / (mps2::kPeripheralClockHz / 1'000'000));
+        const auto err = static_cast<int>(static_cast<std::int64_t>(now - start) - raw_us);
+        const int magnitude = err < 0 ? -err : err;
+        worst_error_us = magnitude > worst_error_us ? magnitude : worst_error_us;
+    }
+    const std::uint64_t periods = clock.periods();
+    Line()
+        .text("time-base reads ")
+        .number(reads)
+        .text(" backwards ")
+        .number(backwards)
+        .text(" periods ")
+        .number(periods)
+        .text(" elapsed_us ")
+        .number(clock.now_us() - start)
+        .text(" worst_error_us ")
+        .number(static_cast<unsigned>(worst_error_us))
+        .put();
+    return backwards == 0 && periods >= 100 && worst_error_us <= 2 ? 0 : 1;
+}
+
+}  // namespace
+
+int main() {
+    static char command_line[1024];
+    const char* args[72] = {};
+    const int argc = mps2::host_command_line(command_line, sizeof command_line, args, 72);
+    mps2::timer_clock().init();
+    uart.init();
+    if (argc < 2) return fail("usage: run|uart-pattern|uart-echo|time-base ...");
+    const char* mode = args[1];
+    std::uint32_t n = 0;
+    if (std::strcmp(mode, "run") == 0) return run(argc - 2, args + 2);
+    if (std::strcmp(mode, "uart-pattern") == 0 && argc == 3 && parse_number(args[2], n)) return uart_pattern(n);
+    if (std::strcmp(mode, "uart-echo") == 0 && argc == 3 && parse_number(args[2], n)) return uart_echo(n);
+    if (std::strcmp(mode, "time-base") == 0) return time_base();
+    return fail("unknown mode or arguments: ", mode);
+}
