@@ -15,6 +15,8 @@ void TimerClock::init(std::uint32_t period_us) {
     period_us_ = period_us;
     reload_ = period_us * kTicksPerUs - 1;  // the counter runs reload..0: period_us * 25 ticks a period
     periods_ = 0;
+    last_value_ = reload_;
+    read_since_interrupt_ = true;
     reg(timer::kTimer0, timer::kCtrl) = 0;
     reg(timer::kTimer0, timer::kReload) = reload_;
     reg(timer::kTimer0, timer::kValue) = reload_;
@@ -23,30 +25,32 @@ void TimerClock::init(std::uint32_t period_us) {
     reg(timer::kTimer0, timer::kCtrl) = timer::kCtrlEnable | timer::kCtrlIrqEnable;
 }
 
-std::uint64_t TimerClock::now_us() {
-    std::uint64_t before = 0;
-    std::uint64_t after = 0;
-    std::uint32_t value = 0;
-    std::uint32_t pending = 0;
-    do {  // again if the interrupt counted a period meanwhile
-        before = periods_;
-        value = reg(timer::kTimer0, timer::kValue);
-        pending = reg(timer::kTimer0, timer::kIntStatus) & 1u;
-        after = periods_;
-    } while (before != after);
-    // The counter reloaded but the interrupt has not run yet (interrupts masked, or its latency):
-    // a value read just after the reload is high, count that period. A low value with the flag set
-    // was read before the reload, in the period the flag ends.
-    if (pending != 0 && value > reload_ / 2) {
-        ++before;
+std::uint64_t TimerClock::observe(bool from_interrupt) {
+    // A down counter that reads higher than last time has reloaded once since (it is read at least
+    // once a period). The interrupt follows a reload: with no read since the last interrupt, it
+    // counts that reload whatever the value (two interrupt reads a period apart may show any order).
+    const std::uint32_t value = reg(timer::kTimer0, timer::kValue);
+    if (value > last_value_ || (from_interrupt && !read_since_interrupt_)) {
+        ++periods_;
     }
+    last_value_ = value;
+    read_since_interrupt_ = !from_interrupt;
     const std::uint32_t elapsed_ticks = reload_ - (value <= reload_ ? value : reload_);
-    return before * period_us_ + elapsed_ticks / kTicksPerUs;
+    return periods_ * period_us_ + elapsed_ticks / kTicksPerUs;
+}
+
+std::uint64_t TimerClock::now_us() {
+    // The interrupt observes the counter too: no interrupt between the read and the update.
+    std::uint32_t primask = 0;
+    __asm volatile("mrs %0, primask\n cpsid i" : "=r"(primask)::"memory");
+    const std::uint64_t now = observe(false);
+    __asm volatile("msr primask, %0" ::"r"(primask) : "memory");
+    return now;
 }
 
 void TimerClock::on_interrupt() {
     reg(timer::kTimer0, timer::kIntStatus) = 1;
-    periods_ = periods_ + 1;
+    (void)observe(true);
 }
 
 }  // namespace slv::board::mps2

@@ -1,9 +1,13 @@
 #pragma once
 // The time base on QEMU's mps2-an500: CMSDK APB timer 0, a 32-bit down counter at 25 MHz (40 ns
-// ticks), reloaded every `period_us`; its interrupt (IRQ 8) counts the periods in 64 bits, and
-// now_us() adds the ticks into the current period. Resolution 1 us; no wrap in 584,000 years.
+// ticks), reloaded every `period_us`. Every read of the counter (now_us() and the timer's
+// interrupt, IRQ 8, once a period) counts a reload when the value is above the last one read: the
+// periods in 64 bits plus the ticks into the current one. Resolution 1 us; no wrap in 584,000
+// years. Not the interrupt alone: under QEMU the counter shows the reload before the interrupt
+// flag is set, and the measured clock stepped back by a period when the two were combined.
 // Under QEMU the timer runs on QEMU's virtual clock: host time, unless -icount makes it follow
-// the instruction count (docs/firmware.md).
+// the instruction count (docs/firmware.md). Correct as long as the counter is read at least once
+// a period: interrupts must not stay masked for a whole period.
 #include <cstdint>
 
 #include "../board.hpp"
@@ -20,7 +24,11 @@ public:
     void on_interrupt();  // the timer's IRQ handler calls this
 
 private:
-    volatile std::uint64_t periods_ = 0;
+    std::uint64_t observe(bool from_interrupt);  // with the interrupt masked (or from it)
+
+    std::uint64_t periods_ = 0;
+    std::uint32_t last_value_ = 0;
+    bool read_since_interrupt_ = true;
     std::uint32_t period_us_ = 1'000'000;
     std::uint32_t reload_ = 0;
 };
