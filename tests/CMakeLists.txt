@@ -6,6 +6,13 @@ set(SLV_GOLDEN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/golden")
 
 file(GLOB SLV_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 
+# The portable firmware core (firmware/core/) with its test on a fake board (firmware/), built
+# from source for the host and for the M7 (semihosted), like the shared core's tests.
+set(SLV_FIRMWARE_CORE_TEST_SOURCES
+  ${PROJECT_SOURCE_DIR}/firmware/board/board.cpp ${PROJECT_SOURCE_DIR}/firmware/core/telemetry.cpp
+  ${PROJECT_SOURCE_DIR}/firmware/core/loop_settings.cpp ${PROJECT_SOURCE_DIR}/firmware/core/frame_loop.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/firmware/test_frame_loop.cpp)
+
 if(NOT SLV_DEVICE_BUILD)
   find_package(Catch2 2.13 REQUIRED)
   add_library(slv_catch_main STATIC catch_main.cpp)
@@ -17,6 +24,11 @@ if(NOT SLV_DEVICE_BUILD)
     SLV_GOLDEN_DIR="${SLV_GOLDEN_DIR}" SLV_REFERENCE_DIR="${SLV_REFERENCE_DIR}")
   target_link_libraries(slv_shared_tests PRIVATE slv_shared slv_catch_main)
   add_test(NAME shared_tests_host COMMAND slv_shared_tests)
+
+  add_executable(slv_firmware_core_tests ${SLV_FIRMWARE_CORE_TEST_SOURCES})
+  target_compile_definitions(slv_firmware_core_tests PRIVATE SLV_GOLDEN_DIR="${SLV_GOLDEN_DIR}")
+  target_link_libraries(slv_firmware_core_tests PRIVATE slv_shared slv_catch_main)
+  add_test(NAME firmware_core_tests_host COMMAND slv_firmware_core_tests)
 
   # Host test aids (PGM, synthetic frames, reference frames) and the host-only tests.
   find_package(nlohmann_json 3 REQUIRED)
@@ -89,6 +101,11 @@ if(SLV_DEVICE_BUILD)
     SLV_GOLDEN_DIR="${SLV_GOLDEN_DIR}" SLV_REFERENCE_DIR="${SLV_REFERENCE_DIR}")
   target_link_libraries(slv_shared_tests_m7 PRIVATE slv_shared slv_catch_main_m7 slv_board_semihosted)
   slv_add_m7_test(shared_tests_m7 slv_shared_tests_m7)
+
+  add_executable(slv_firmware_core_tests_m7 ${SLV_FIRMWARE_CORE_TEST_SOURCES})
+  target_compile_definitions(slv_firmware_core_tests_m7 PRIVATE SLV_GOLDEN_DIR="${SLV_GOLDEN_DIR}")
+  target_link_libraries(slv_firmware_core_tests_m7 PRIVATE slv_shared slv_catch_main_m7 slv_board_semihosted)
+  slv_add_m7_test(firmware_core_tests_m7 slv_firmware_core_tests_m7)
 
   # Instructions per frame on the target (scripts/m7-instructions-per-frame.sh; a benchmark, not a test).
   add_executable(slv_extract_instructions_m7 benchmarks/m7/extract_instructions.cpp)
