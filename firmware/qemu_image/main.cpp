@@ -7,6 +7,9 @@
 //   uart-pattern <records>   sends records of an 8-digit number and 256 bytes ((b + k) mod 256)
 //   uart-echo <bytes>        sends back every byte received until <bytes> have been echoed
 //   time-base                checks the 64-bit microsecond clock against a second timer
+//   camera-check <frame.pgm> <bad.pgm> <table> <copy>   the camera's frame and row modes agree
+//                            on a frame, a broken file is refused by name, and the table storage
+//                            writes back the table it read
 // Exit status 0 on success; 2 for a bad command line or a refused case; 3 the watchdog expired.
 #include <array>
 #include <cstdint>
@@ -379,6 +382,66 @@ int time_base() {
     return backwards == 0 && periods >= 100 && worst_error_us <= 2 ? 0 : 1;
 }
 
+int camera_check(const char* frame_path, const char* bad_path, const char* table_path, const char* copy_path) {
+    int failures = 0;
+    const char* paths[3] = {frame_path, frame_path, bad_path};
+    camera.init(mps2::timer_clock(), paths, 3, slv_frame_buffer, 0, 0);
+    slv::board::FrameInfo info{};
+    slv::image::ImageView view{};
+    if (camera.frame_ready(info, view) != slv::board::CameraStatus::Ready) {
+        return fail("camera-check: frame mode refused ", frame_path);
+    }
+    // Row mode over the same file (the second path): every row equals the frame's.
+    std::uint32_t rows = 0;
+    std::uint32_t differing = 0;
+    slv::board::RowView row{};
+    while (rows < info.height && camera.row_ready(row) == slv::board::CameraStatus::Ready) {
+        differing += std::memcmp(row.pixels, view.row(row.v), view.width) != 0 || row.v != rows ? 1u : 0u;
+        ++rows;
+    }
+    Line()
+        .text("camera-check frame ")
+        .number(info.width)
+        .text(" x ")
+        .number(info.height)
+        .text(" rows ")
+        .number(rows)
+        .text(" differing ")
+        .number(differing)
+        .text(" sequence ")
+        .number(row.frame.sequence)
+        .put();
+    failures += rows == info.height && differing == 0 && row.frame.sequence == 1 ? 0 : 1;
+    const slv::board::CameraStatus bad = camera.frame_ready(info, view);
+    Line()
+        .text("camera-check bad file: ")
+        .text(describe(bad))
+        .text(": ")
+        .text(camera.last_path())
+        .text(": ")
+        .text(describe(camera.last_problem()))
+        .put();
+    failures += bad == slv::board::CameraStatus::Error ? 0 : 1;
+    failures += camera.frame_ready(info, view) == slv::board::CameraStatus::EndOfStream ? 0 : 1;
+
+    // Table storage: read one table file, write it to another.
+    static std::array<std::uint8_t, slv::firmware::FrameLoop::kTableBytes> bytes{};
+    std::size_t size = 0;
+    storage.init(table_path, copy_path);
+    const slv::board::StorageStatus read = storage.read_table(0, bytes, size);
+    const slv::board::StorageStatus written = storage.write_table(1, std::span<const std::uint8_t>(bytes.data(), size));
+    Line()
+        .text("camera-check table read ")
+        .text(describe(read))
+        .text(" ")
+        .number(size)
+        .text(" bytes, written ")
+        .text(describe(written))
+        .put();
+    failures += read == slv::board::StorageStatus::Ok && written == slv::board::StorageStatus::Ok ? 0 : 1;
+    return failures == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main() {
@@ -394,5 +457,6 @@ int main() {
     if (std::strcmp(mode, "uart-pattern") == 0 && argc == 3 && parse_number(args[2], n)) return uart_pattern(n);
     if (std::strcmp(mode, "uart-echo") == 0 && argc == 3 && parse_number(args[2], n)) return uart_echo(n);
     if (std::strcmp(mode, "time-base") == 0) return time_base();
+    if (std::strcmp(mode, "camera-check") == 0 && argc == 6) return camera_check(args[2], args[3], args[4], args[5]);
     return fail("unknown mode or arguments: ", mode);
 }
