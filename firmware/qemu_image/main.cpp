@@ -425,7 +425,8 @@ int camera_check(const char* frame_path, const char* bad_path, const char* table
     failures += camera.frame_ready(info, view) == slv::board::CameraStatus::EndOfStream ? 0 : 1;
 
     // Table storage: read one table file, write it to another.
-    static std::array<std::uint8_t, slv::firmware::FrameLoop::kTableBytes> bytes{};
+    // In external RAM: a test's buffer, not to count in the on-chip budget.
+    [[gnu::section(".ext_ram.table_check")]] static std::array<std::uint8_t, slv::firmware::FrameLoop::kTableBytes> bytes;
     std::size_t size = 0;
     storage.init(table_path, copy_path);
     const slv::board::StorageStatus read = storage.read_table(0, bytes, size);
