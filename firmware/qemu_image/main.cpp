@@ -367,6 +367,8 @@ int time_base() {
         worst_error_us = magnitude > worst_error_us ? magnitude : worst_error_us;
     }
     const std::uint64_t periods = clock.periods();
+    const std::uint32_t interrupts = clock.interrupts();  // IRQ 8 taken (not only the loop's reads)
+    Line().text("time-base interrupts ").number(interrupts).put();
     Line()
         .text("time-base reads ")
         .number(reads)
@@ -379,7 +381,7 @@ int time_base() {
         .text(" worst_error_us ")
         .number(static_cast<unsigned>(worst_error_us))
         .put();
-    return backwards == 0 && periods >= 100 && worst_error_us <= 2 ? 0 : 1;
+    return backwards == 0 && periods >= 100 && interrupts >= periods / 2 && worst_error_us <= 2 ? 0 : 1;
 }
 
 int camera_check(const char* frame_path, const char* bad_path, const char* table_path, const char* copy_path) {

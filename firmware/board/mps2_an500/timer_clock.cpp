@@ -15,6 +15,7 @@ void TimerClock::init(std::uint32_t period_us) {
     period_us_ = period_us;
     reload_ = period_us * kTicksPerUs - 1;  // the counter runs reload..0: period_us * 25 ticks a period
     periods_ = 0;
+    interrupts_ = 0;
     last_value_ = reload_;
     read_since_interrupt_ = true;
     reg(timer::kTimer0, timer::kCtrl) = 0;
@@ -50,6 +51,7 @@ std::uint64_t TimerClock::now_us() {
 
 void TimerClock::on_interrupt() {
     reg(timer::kTimer0, timer::kIntStatus) = 1;
+    interrupts_ = interrupts_ + 1;
     (void)observe(true);
 }
 

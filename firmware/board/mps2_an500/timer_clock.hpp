@@ -20,6 +20,7 @@ public:
     void init(std::uint32_t period_us = 1'000'000);
     std::uint64_t now_us() override;
     [[nodiscard]] std::uint64_t periods() const { return periods_; }
+    [[nodiscard]] std::uint32_t interrupts() const { return interrupts_; }
 
     void on_interrupt();  // the timer's IRQ handler calls this
 
@@ -29,6 +30,7 @@ private:
     std::uint64_t periods_ = 0;
     std::uint32_t last_value_ = 0;
     bool read_since_interrupt_ = true;
+    volatile std::uint32_t interrupts_ = 0;
     std::uint32_t period_us_ = 1'000'000;
     std::uint32_t reload_ = 0;
 };
