@@ -243,6 +243,8 @@ void packet_streams(const fs::path& root) {
     }
     write_bytes(dir / "stream.bin", stream);
     write_bytes(dir / "records.bin", records);
+}
+
 // Command packets as the fuzz target reads them: type, u16 length, payload; a session that sets a
 // setting, uploads a small table in chunks and syncs time.
 void commands(const fs::path& root) {
