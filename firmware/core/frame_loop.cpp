@@ -51,6 +51,16 @@ stripe::SettingsCheck FrameLoop::configure(const LoopSettings& settings) {
     return geometry;
 }
 
+stripe::SettingsCheck FrameLoop::adopt_table(int laser) {
+    const std::size_t l = laser == 0 ? 0u : 1u;
+    const std::size_t size = triangulation::store_table(tables_[l], table_bytes_.data(), table_bytes_.size());
+    if (size == 0 || board_.tables.write_table(static_cast<int>(l), std::span<const std::uint8_t>(table_bytes_.data(), size)) !=
+                         board::StorageStatus::Ok) {
+        telemetry_.tables[l].storage = board::StorageStatus::Error;
+    }
+    return configure(settings_);
+}
+
 void FrameLoop::note_watchdog_expiry() {
     ++telemetry_.watchdog_expiries;
     if (expiry_report_ != nullptr) {

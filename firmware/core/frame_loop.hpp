@@ -87,6 +87,15 @@ public:
     // Counts a watchdog expiry (the board's expiry hook calls it, from its interrupt).
     void note_watchdog_expiry();
 
+    // Laser `laser`'s (0, 1) table in use (all zero when none is loaded).
+    [[nodiscard]] const triangulation::CompactSheetTable& table(int laser) const { return tables_[laser == 0 ? 0u : 1u]; }
+    // The table a command's upload commits into (DeviceState::tables); after a commit, call
+    // adopt_table(): it stores the table on the board and reconfigures from storage.
+    [[nodiscard]] triangulation::CompactSheetTable* table_for_upload(int laser) { return &tables_[laser == 0 ? 0u : 1u]; }
+    // Writes laser `laser`'s table in use to the board's table storage (its stored byte form) and
+    // reconfigures with the settings in use, which reads both tables back (their state to telemetry).
+    stripe::SettingsCheck adopt_table(int laser);
+
     [[nodiscard]] const TelemetryCounters& telemetry() const { return telemetry_; }
     [[nodiscard]] const LoopSettings& settings() const { return settings_; }
     [[nodiscard]] bool configured() const { return configured_; }
