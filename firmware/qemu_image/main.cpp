@@ -4,6 +4,11 @@
 //   run [--period us] [--watchdog us] [--stall stage sequence us] <case.expected>...
 //       the frame loop over golden cases (their settings, tables and frame; a case named k times
 //       in a row is k frames of one stream), results as text on the UART, telemetry on stderr
+//   stream [--telemetry n] [--no-profiles] [--stamp first_us interval_us exposure_us] <case.expected> <frame.pgm>...
+//       the frame loop over the frames (the case file gives settings and tables) with the packet
+//       sink: feature and profile packets (and telemetry every n frames, 0: none) on UART0; the
+//       command link takes commands from UART0; telemetry as text on stderr. --stamp: the frames
+//       are a recording, frame k exposed at first_us + k x interval_us (not the device clock's time)
 //   uart-pattern <records>   sends records of an 8-digit number and 256 bytes ((b + k) mod 256)
 //   uart-echo <bytes>        sends back every byte received until <bytes> have been echoed
 //   time-base                checks the 64-bit microsecond clock against a second timer
@@ -24,7 +29,9 @@
 #include "../board/mps2_an500/host_table_storage.hpp"
 #include "../board/mps2_an500/timer_clock.hpp"
 #include "../board/mps2_an500/uart_link.hpp"
+#include "../core/command_link.hpp"
 #include "../core/frame_loop.hpp"
+#include "../core/packet_sink.hpp"
 #include "../core/result_text_sink.hpp"
 
 namespace mps2 = slv::board::mps2;
@@ -39,8 +46,28 @@ mps2::UartLink uart{mps2::uart::kUart0};
 mps2::HostFileCamera camera;
 mps2::HostTableStorage storage;
 slv::board::Board board{camera, uart, mps2::timer_clock(), storage, mps2::cmsdk_watchdog()};
-slv::firmware::ResultTextSink sink{uart};
-slv::firmware::FrameLoop loop{board, sink, nullptr};
+// The mode picks where frames go: text results (run) or packets (stream).
+class ModeSink final : public slv::firmware::FrameSink {
+public:
+    slv::firmware::FrameSink* target = nullptr;
+    bool emit(const slv::firmware::FrameReport& report) override { return target != nullptr && target->emit(report); }
+};
+
+// Received bytes go to the command link in stream mode (it needs the loop: set after both exist).
+class ModeCommands final : public slv::firmware::CommandInput {
+public:
+    slv::firmware::CommandInput* target = nullptr;
+    void receive(std::span<const std::uint8_t> bytes) override {
+        if (target != nullptr) target->receive(bytes);
+    }
+};
+
+slv::firmware::ResultTextSink text_sink{uart};
+slv::firmware::PacketSink packet_sink{uart, mps2::timer_clock()};
+ModeSink sink;
+ModeCommands commands;
+slv::firmware::FrameLoop loop{board, sink, &commands};
+slv::firmware::CommandLink command_link{loop, packet_sink, mps2::timer_clock()};
 
 // ---- stderr text (semihosting), no C library
 class Line {
@@ -71,14 +98,20 @@ private:
     std::size_t used_ = 0;
 };
 
-bool parse_number(const char* s, std::uint32_t& out) {
+bool parse_number64(const char* s, std::uint64_t& out) {
     std::uint64_t v = 0;
     if (*s == '\0') return false;
     for (; *s != '\0'; ++s) {
-        if (*s < '0' || *s > '9') return false;
+        if (*s < '0' || *s > '9' || v > (0xFFFFFFFFFFFFFFFFull - 9u) / 10u) return false;
         v = v * 10u + static_cast<std::uint64_t>(*s - '0');
-        if (v > 0xFFFFFFFFu) return false;
     }
+    out = v;
+    return true;
+}
+
+bool parse_number(const char* s, std::uint32_t& out) {
+    std::uint64_t v = 0;
+    if (!parse_number64(s, v) || v > 0xFFFFFFFFu) return false;
     out = static_cast<std::uint32_t>(v);
     return true;
 }
@@ -244,6 +277,7 @@ int run(int argc, const char** argv) {
         }
     }
     if (i == argc) return fail("run: no case files");
+    sink.target = &text_sink;
     bool watchdog_started = false;
     static GoldenCase golden;
     while (i < argc) {
@@ -277,6 +311,85 @@ int run(int argc, const char** argv) {
     }
     uart.flush();
     print_telemetry(loop.telemetry());
+    return 0;
+}
+
+// The stream: one case's settings and tables, then every frame through the packet sink.
+int stream(int argc, const char** argv) {
+    slv::firmware::PacketSinkSettings sink_settings{};
+    bool stamped = false;
+    std::uint64_t first_us = 0;
+    std::uint32_t interval_us = 0;
+    std::uint32_t exposure_us = 0;
+    int i = 0;
+    for (; i < argc && argv[i][0] == '-'; ++i) {
+        if (std::strcmp(argv[i], "--telemetry") == 0 && i + 1 < argc && parse_number(argv[i + 1], sink_settings.telemetry_every_frames)) {
+            ++i;
+        } else if (std::strcmp(argv[i], "--no-profiles") == 0) {
+            sink_settings.profiles = false;
+        } else if (std::strcmp(argv[i], "--stamp") == 0 && i + 3 < argc && parse_number64(argv[i + 1], first_us) &&
+                   parse_number(argv[i + 2], interval_us) && parse_number(argv[i + 3], exposure_us)) {
+            stamped = true;
+            i += 3;
+        } else {
+            return fail("stream: bad option ", argv[i]);
+        }
+    }
+    if (argc - i < 2) return fail("stream: needs a case file and at least one frame");
+    const int frames = argc - i - 1;
+    if (frames > mps2::HostFileCamera::kMaxFrames) return fail("stream: more than 64 frames");
+    static GoldenCase golden;
+    if (const char* problem = read_case(argv[i], golden)) return fail(problem, argv[i]);
+    for (int f = 0; f < frames; ++f) stream_paths[f] = argv[i + 1 + f];
+    storage.init(golden.tables[0], golden.tables[1]);
+    const slv::stripe::SettingsCheck check = loop.configure(golden.settings);
+    if (!check.ok) {
+        Line().text("slv_firmware_qemu: ").text(argv[i]).text(": refused ").text(check.field).text(": ").text(check.reason).put();
+        return 2;
+    }
+    sink.target = &packet_sink;
+    packet_sink.set(sink_settings);
+    packet_sink.attach(&loop, &command_link.parser_counters());
+    commands.target = &command_link;
+    slv::protocol::DeviceInfo info{};
+    const char serial[] = "QEMU-MPS2-AN500";
+    const char build[] = "slv_firmware_qemu";
+    info.serial_length = static_cast<std::uint8_t>(sizeof serial - 1);
+    std::memcpy(info.serial, serial, sizeof serial - 1);
+    info.firmware_major = 0;
+    info.firmware_minor = 1;
+    info.protocol_version = slv::protocol::kProtocolVersion;
+    info.build_id_length = static_cast<std::uint8_t>(sizeof build - 1);
+    std::memcpy(info.build_id, build, sizeof build - 1);
+    command_link.start(info);
+    loop.start_watchdog([](const slv::firmware::TelemetryCounters& t) { print_telemetry(t); });
+    camera.init(mps2::timer_clock(), stream_paths, frames, slv_frame_buffer, 0, exposure_us);
+    if (stamped) camera.stamp_recorded(first_us, interval_us);
+    while (loop.step() != slv::firmware::StepResult::EndOfStream) {
+        packet_sink.service();
+    }
+    if (camera.last_problem() != mps2::PgmProblem::None) {
+        Line().text("camera: ").text(camera.last_path()).text(": ").text(describe(camera.last_problem())).put();
+    }
+    while (packet_sink.queued() > 0) {
+        packet_sink.service();
+        mps2::cmsdk_watchdog().kick();
+    }
+    uart.flush();
+    print_telemetry(loop.telemetry());
+    const slv::firmware::PacketSinkCounters& c = packet_sink.counters();
+    Line()
+        .text("packets queued ")
+        .number(c.packets_queued)
+        .text(" frames_refused ")
+        .number(c.frames_refused)
+        .text(" packets_refused ")
+        .number(c.packets_refused)
+        .text(" link_short_writes ")
+        .number(c.link_short_writes)
+        .text(" encode_failures ")
+        .number(c.encode_failures)
+        .put();
     return 0;
 }
 
@@ -457,6 +570,7 @@ int main() {
     const char* mode = args[1];
     std::uint32_t n = 0;
     if (std::strcmp(mode, "run") == 0) return run(argc - 2, args + 2);
+    if (std::strcmp(mode, "stream") == 0) return stream(argc - 2, args + 2);
     if (std::strcmp(mode, "uart-pattern") == 0 && argc == 3 && parse_number(args[2], n)) return uart_pattern(n);
     if (std::strcmp(mode, "uart-echo") == 0 && argc == 3 && parse_number(args[2], n)) return uart_echo(n);
     if (std::strcmp(mode, "time-base") == 0) return time_base();

@@ -23,6 +23,7 @@ void HostFileCamera::init(Clock& clock, const char* const* paths, int count, std
     period_us_ = period_us;
     exposure_us_ = exposure_us;
     start_us_ = clock.now_us();
+    recorded_ = false;
     row_frame_open_ = false;
 }
 
@@ -55,7 +56,7 @@ CameraStatus HostFileCamera::next_frame(int& index, FrameInfo& info) {
     }
     index = next_++;
     info.sequence = static_cast<std::uint32_t>(index);
-    info.exposure_start_us = exposure_start;
+    info.exposure_start_us = recorded_ ? recorded_first_us_ + std::uint64_t{info.sequence} * recorded_interval_us_ : exposure_start;
     info.exposure_us = exposure_us_;
     return CameraStatus::Ready;
 }

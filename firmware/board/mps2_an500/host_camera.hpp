@@ -32,6 +32,14 @@ public:
     void init(Clock& clock, const char* const* paths, int count, std::uint8_t* frame_buffer, std::uint32_t period_us,
               std::uint32_t exposure_us);
 
+    // The files are a recording with known exposure times: frame n is stamped first_us + n x
+    // interval_us instead of the device clock's time (bit-for-bit tests; after init()).
+    void stamp_recorded(std::uint64_t first_us, std::uint32_t interval_us) {
+        recorded_ = true;
+        recorded_first_us_ = first_us;
+        recorded_interval_us_ = interval_us;
+    }
+
     CameraStatus frame_ready(FrameInfo& info, image::ImageView& view) override;
     void release_frame() override {}
     CameraStatus row_ready(RowView& row) override;
@@ -54,6 +62,9 @@ private:
     std::uint32_t period_us_ = 0;
     std::uint32_t exposure_us_ = 0;
     std::uint64_t start_us_ = 0;
+    bool recorded_ = false;
+    std::uint64_t recorded_first_us_ = 0;
+    std::uint32_t recorded_interval_us_ = 0;
     HostFile file_{};
     PgmProblem problem_ = PgmProblem::None;
     const char* problem_path_ = "";
