@@ -51,6 +51,21 @@ int main(int argc, char** argv) {
         std::printf("%-45s width %u feature %zu profiles %zu %zu bytes\n", name.c_str(), packets.width, packets.feature_frame_size,
                     packets.profile_frame_size[0], packets.profile_frame_size[1]);
     }
+    // The firmware stream mode's expected UART bytes (firmware/qemu_image/tests/stream.sh).
+    {
+        namespace pg = test::protocol_golden;
+        std::vector<std::uint8_t> stream;
+        std::string error = pg::configure_stream(golden, *extractor, tables.get());
+        features::FeatureCheck stream_check;
+        for (int k = 0; error.empty() && k < pg::kStreamCaseCount; ++k) {
+            error = pg::stream_frame_packets(golden, k, *extractor, tables.get(), stream_check, stream);
+        }
+        if (!error.empty() || !write_file(out_dir + "/stream_linear.bin", stream)) {
+            std::fprintf(stderr, "stream_linear.bin: %s\n", error.empty() ? "cannot write" : error.c_str());
+            return 1;
+        }
+        manifest += "stream_linear.bin " + std::to_string(stream.size()) + "\n";
+    }
     const auto telemetry = test::protocol_golden::telemetry_frame();
     if (telemetry.empty() || !write_file(out_dir + "/telemetry.bin", telemetry)) {
         std::fprintf(stderr, "cannot write the telemetry frame\n");

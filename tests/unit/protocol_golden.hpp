@@ -145,6 +145,66 @@ inline std::string case_packets(const std::string& golden_dir, const std::string
     return "";
 }
 
+// The stream of tests/golden/protocol/stream_linear.bin: the golden frames of one configuration
+// (the settings and sheet tables of kStreamCases[0], which the others share) as the firmware's
+// stream mode sends them (firmware/qemu_image/tests/stream.sh): the extractor configured once,
+// frame k with frame sequence k and exposure_of(k), its feature packet and both profile packets
+// with link sequence numbers 3k .. 3k + 2, no telemetry.
+inline const char* const kStreamCases[] = {"straight_pipe_noisy", "yawed_pipe_rolled", "pipe_at_left_edge", "no_pipe_snow", "one_stripe"};
+inline constexpr int kStreamCaseCount = 5;
+
+// Configures `extractor` with kStreamCases[0]'s settings and tables. Empty error string when done.
+inline std::string configure_stream(const std::string& golden_dir, stripe::StripeExtractor& extractor,
+                                    triangulation::CompactSheetTable tables[2]) {
+    const std::string name = kStreamCases[0];
+    std::string expected;
+    if (!golden::read_text(golden_dir + "/" + name + ".expected", expected)) return "cannot read " + name + ".expected";
+    stripe::ExtractionSettings settings;
+    std::string table1;
+    std::string table2;
+    if (!golden::parse_settings(expected, settings) || !golden::parse_tables(expected, table1, table2)) return name + ": no settings";
+    if (!golden::read_table(golden_dir + "/" + table1, tables[0]) || !golden::read_table(golden_dir + "/" + table2, tables[1])) {
+        return name + ": cannot read its tables";
+    }
+    if (!extractor.configure(settings, stripe::SheetGeometry{{&tables[0], &tables[1]}}).ok) return name + ": settings refused";
+    return "";
+}
+
+// Extracts stream frame `k` (kStreamCases[k]'s frame) and appends its three packets to `out`;
+// `check` carries eq. 7 from frame to frame. Eq. 5's pose is absent, as on the device
+// (firmware/core/frame_loop.cpp), when a coordinate is out of range. Empty error string when done.
+inline std::string stream_frame_packets(const std::string& golden_dir, int k, stripe::StripeExtractor& extractor,
+                                        const triangulation::CompactSheetTable tables[2], features::FeatureCheck& check,
+                                        std::vector<std::uint8_t>& out) {
+    const auto sequence = static_cast<std::uint32_t>(k);
+    golden::Frame frame;
+    const std::string path = golden_dir + "/" + kStreamCases[k] + ".pgm";
+    if (!golden::read_pgm(path, frame)) return "cannot read " + path;
+    const stripe::FrameResult& r = extractor.extract(frame.view());
+    features::FeatureCheckResult verdict{};
+    const bool has_features = r.status == stripe::FrameStatus::FeaturesFound;
+    if (has_features) {
+        verdict = check.check(r.boundary);
+    } else {
+        check.mark_missing();
+    }
+    features::PipePoseResult pose{};
+    const bool has_pose = camera_pose(r, tables, pose) && pose.status != features::PipePoseStatus::CoordinateOutOfRange;
+    const protocol::FeaturePacket feature =
+        protocol::make_feature_packet(sequence, exposure_of(sequence), r, has_features ? &verdict : nullptr, has_pose ? &pose : nullptr);
+    std::vector<std::uint8_t> payload(protocol::kMaxPayloadSize);
+    const auto f = protocol::encode_feature_payload(feature, payload);
+    if (f.status != protocol::PayloadStatus::Ok) return path + ": feature payload " + protocol::describe(f.status);
+    std::uint32_t link_sequence = sequence * 3;
+    if (!append_frame(protocol::PacketType::Feature, link_sequence++, std::span(payload).first(f.size), out)) return path + ": frame";
+    for (std::uint8_t laser = 0; laser < 2; ++laser) {
+        const auto p = protocol::encode_profile_payload(sequence, laser, r.stripes[laser], frame.width, payload);
+        if (p.status != protocol::PayloadStatus::Ok) return path + ": profile payload " + protocol::describe(p.status);
+        if (!append_frame(protocol::PacketType::Profile, link_sequence++, std::span(payload).first(p.size), out)) return path + ": frame";
+    }
+    return "";
+}
+
 // The telemetry golden frame.
 inline std::vector<std::uint8_t> telemetry_frame() {
     std::vector<std::uint8_t> payload(protocol::kTelemetryPayloadSize);
