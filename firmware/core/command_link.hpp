@@ -24,7 +24,7 @@ struct CommandLinkCounters {
     std::uint32_t commands = 0;            // command packets handled (a reply was queued or refused)
     std::uint32_t not_commands = 0;        // accepted packets outside the command range: ignored
     std::uint32_t replies_refused = 0;     // replies the sink's queue could not take
-    std::uint32_t reconfigure_failed = 0;  // a change the loop refused (its settings check failed)
+    std::uint32_t reconfigure_failed = 0;  // a change after which the loop is not configured (refused, or a table missing)
 };
 
 class CommandLink final : public CommandInput {

@@ -37,10 +37,14 @@ public:
     std::vector<std::uint8_t> sent;
     std::vector<std::uint8_t> to_receive;
     board::LinkCounters link_counters{};
+    std::size_t capacity = static_cast<std::size_t>(-1);  // bytes it takes in all (a link that stops taking)
     std::size_t write(std::span<const std::uint8_t> bytes) override {
-        sent.insert(sent.end(), bytes.begin(), bytes.end());
-        link_counters.bytes_out += bytes.size();
-        return bytes.size();
+        const std::size_t room = capacity > sent.size() ? capacity - sent.size() : 0;
+        const std::size_t n = bytes.size() < room ? bytes.size() : room;
+        sent.insert(sent.end(), bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(n));
+        link_counters.bytes_out += n;
+        link_counters.write_refused += static_cast<std::uint32_t>(bytes.size() - n);
+        return n;
     }
     std::size_t read(std::span<std::uint8_t> out) override {
         const std::size_t n = out.size() < to_receive.size() ? out.size() : to_receive.size();
