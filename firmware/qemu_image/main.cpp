@@ -4,11 +4,13 @@
 //   run [--period us] [--watchdog us] [--stall stage sequence us] <case.expected>...
 //       the frame loop over golden cases (their settings, tables and frame; a case named k times
 //       in a row is k frames of one stream), results as text on the UART, telemetry on stderr
-//   stream [--telemetry n] [--no-profiles] [--stamp first_us interval_us exposure_us] <case.expected> <frame.pgm>...
+//   stream [--telemetry n] [--no-profiles] [--stamp first_us interval_us exposure_us] [--commands n]
+//          <case.expected> <frame.pgm>...
 //       the frame loop over the frames (the case file gives settings and tables) with the packet
 //       sink: feature and profile packets (and telemetry every n frames, 0: none) on UART0; the
 //       command link takes commands from UART0; telemetry as text on stderr. --stamp: the frames
-//       are a recording, frame k exposed at first_us + k x interval_us (not the device clock's time)
+//       are a recording, frame k exposed at first_us + k x interval_us (not the device clock's time);
+//       --commands: n commands are handled (10 s at most) before the first frame
 //   uart-pattern <records>   sends records of an 8-digit number and 256 bytes ((b + k) mod 256)
 //   uart-echo <bytes>        sends back every byte received until <bytes> have been echoed
 //   time-base                checks the 64-bit microsecond clock against a second timer
@@ -321,9 +323,13 @@ int stream(int argc, const char** argv) {
     std::uint64_t first_us = 0;
     std::uint32_t interval_us = 0;
     std::uint32_t exposure_us = 0;
+    std::uint32_t commands_first = 0;
     int i = 0;
     for (; i < argc && argv[i][0] == '-'; ++i) {
-        if (std::strcmp(argv[i], "--telemetry") == 0 && i + 1 < argc && parse_number(argv[i + 1], sink_settings.telemetry_every_frames)) {
+        if (std::strcmp(argv[i], "--commands") == 0 && i + 1 < argc && parse_number(argv[i + 1], commands_first)) {
+            ++i;
+        } else if (std::strcmp(argv[i], "--telemetry") == 0 && i + 1 < argc &&
+                   parse_number(argv[i + 1], sink_settings.telemetry_every_frames)) {
             ++i;
         } else if (std::strcmp(argv[i], "--no-profiles") == 0) {
             sink_settings.profiles = false;
@@ -363,6 +369,17 @@ int stream(int argc, const char** argv) {
     std::memcpy(info.build_id, build, sizeof build - 1);
     command_link.start(info);
     loop.start_watchdog([](const slv::firmware::TelemetryCounters& t) { print_telemetry(t); });
+    // Commands first: the loop with a camera that has no frames only takes bytes from the link.
+    camera.init(mps2::timer_clock(), stream_paths, 0, slv_frame_buffer, 0, exposure_us);
+    const std::uint64_t wait_until = mps2::timer_clock().now_us() + 10'000'000u;
+    while (command_link.counters().commands < commands_first && mps2::timer_clock().now_us() < wait_until) {
+        (void)loop.step();
+        packet_sink.service();
+    }
+    if (command_link.counters().commands < commands_first) {
+        Line().text("stream: only ").number(command_link.counters().commands).text(" commands within 10 s").put();
+        return 1;
+    }
     camera.init(mps2::timer_clock(), stream_paths, frames, slv_frame_buffer, 0, exposure_us);
     if (stamped) camera.stamp_recorded(first_us, interval_us);
     while (loop.step() != slv::firmware::StepResult::EndOfStream) {
@@ -389,6 +406,19 @@ int stream(int argc, const char** argv) {
         .number(c.link_short_writes)
         .text(" encode_failures ")
         .number(c.encode_failures)
+        .put();
+    const slv::firmware::CommandLinkCounters& k = command_link.counters();
+    Line()
+        .text("commands handled ")
+        .number(k.commands)
+        .text(" not_commands ")
+        .number(k.not_commands)
+        .text(" replies_refused ")
+        .number(k.replies_refused)
+        .text(" reconfigure_failed ")
+        .number(k.reconfigure_failed)
+        .text(" rx_bytes_skipped ")
+        .number(command_link.parser_counters().bytes_skipped)
         .put();
     return 0;
 }
