@@ -14,6 +14,8 @@ packages=(
   # Cortex-M7 cross build (newlib with C++) and the emulated board
   gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
   qemu-system-arm
+  # the firmware's QEMU tests frame packets in Perl (Compress::Zlib's crc32)
+  perl
   # QEMU's instruction-count plugin: source unpacking (dpkg-source, xz) and its GLib build
   dpkg-dev xz-utils libglib2.0-dev
 )
