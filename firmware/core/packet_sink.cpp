@@ -126,6 +126,9 @@ bool PacketSink::emit(const FrameReport& report) {
         ok = ok &&
              queue_frame(static_cast<std::uint8_t>(protocol::PacketType::Feature), std::span<const std::uint8_t>(payload_.data(), f.size));
     }
+    const std::size_t tail_features = tail_;
+    const std::uint32_t sequence_features = next_sequence_;
+    const std::uint32_t queued_features = counters_.packets_queued;
     for (std::uint8_t laser = 0; ok && settings_.profiles && laser < 2; ++laser) {
         const protocol::PayloadResult p =
             protocol::encode_profile_payload(report.frame.sequence, laser, report.result.stripes[laser], report.frame.width, payload_);
@@ -133,6 +136,14 @@ bool PacketSink::emit(const FrameReport& report) {
         counters_.encode_failures += ok ? 0u : 1u;
         ok = ok &&
              queue_frame(static_cast<std::uint8_t>(protocol::PacketType::Profile), std::span<const std::uint8_t>(payload_.data(), p.size));
+    }
+    if (ok && settings_.frame_budget_bytes > 0 && tail_ - tail_before > settings_.frame_budget_bytes) {
+        // Over the link's share: the profiles go, the feature packet stays (sequence numbers
+        // stay contiguous: the profiles' numbers are taken back).
+        tail_ = tail_features;
+        next_sequence_ = sequence_features;
+        counters_.packets_queued = queued_features;
+        ++counters_.profiles_over_budget;
     }
     if (!ok) {
         // Nothing of this frame stays: the queue and the sequence numbers are as before.

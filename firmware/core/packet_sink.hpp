@@ -24,11 +24,17 @@ struct PacketSinkSettings {
     bool features = true;                       // feature packets on (off: frames are emitted without packets)
     bool profiles = true;                       // both profile packets after each feature packet
     std::uint32_t telemetry_every_frames = 90;  // a telemetry packet every N emitted frames; 0: none
+    // Most bytes a frame's feature and profile packets may take on the link; a frame whose profiles
+    // would pass it goes out with its feature packet alone (counted). Default: half a USB
+    // full-speed bulk pipe (19 x 64 B a millisecond, docs/protocol.md) at 90 frames/s,
+    // 608,000 / 90 = 6,755 B. A profile of many short runs can take 20 KiB. 0: no limit.
+    std::uint32_t frame_budget_bytes = 6755;
 };
 
 struct PacketSinkCounters {
     std::uint32_t packets_queued = 0;
     std::uint32_t frames_refused = 0;     // a frame's packets did not fit the queue
+    std::uint32_t profiles_over_budget = 0;  // frames sent without profiles: over frame_budget_bytes
     std::uint32_t packets_refused = 0;    // single packets (telemetry, replies) that did not fit
     std::uint32_t link_short_writes = 0;  // service() calls in which the link took less than offered
     std::uint32_t encode_failures = 0;    // a payload the encoder refused (a bug: never expected)

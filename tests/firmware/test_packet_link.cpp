@@ -216,6 +216,43 @@ TEST_CASE("packet sink: a frame the queue cannot take is dropped whole and count
     for (std::size_t i = 0; i < got.size(); ++i) CHECK(got[i].header.sequence == i);  // no gap from the refused frames
 }
 
+TEST_CASE("packet sink: a frame whose profiles pass the link budget goes out with its feature packet alone", "[firmware][packets]") {
+    Rig rig;
+    const Input in = read_input("straight_pipe_noisy");
+    rig.storage.tables[0] = in.tables[0];
+    rig.storage.tables[1] = in.tables[1];
+    REQUIRE(rig.loop->configure(in.settings).ok);
+    firmware::PacketSinkSettings settings;
+    settings.telemetry_every_frames = 0;
+    settings.frame_budget_bytes = 5000;  // this frame's three packets take 5,384 B
+    rig.sink->set(settings);
+    for (std::uint32_t k = 0; k < 3; ++k) rig.camera.frames.push_back({board::CameraStatus::Ready, k, in.frame.view()});
+    while (rig.loop->step() != firmware::StepResult::EndOfStream) {
+    }
+    while (rig.sink->queued() > 0) rig.sink->service();
+    CHECK(rig.loop->telemetry().frames_emitted == 3);
+    CHECK(rig.sink->counters().profiles_over_budget == 3);
+    CHECK(rig.sink->counters().frames_refused == 0);
+    protocol::ParserCounters counters;
+    std::vector<Received> got = parse(rig.link.sent, counters);
+    REQUIRE(got.size() == 3);
+    for (std::size_t i = 0; i < got.size(); ++i) {
+        CHECK(got[i].header.type == static_cast<std::uint8_t>(protocol::PacketType::Feature));
+        CHECK(got[i].header.sequence == i);  // the profiles' numbers taken back: no gap
+    }
+
+    // The default budget (half a USB full-speed pipe at 90 frames/s) takes the whole frame.
+    rig.link.sent.clear();
+    rig.sink->set(firmware::PacketSinkSettings{true, true, 0});
+    rig.camera.frames.push_back({board::CameraStatus::Ready, 3, in.frame.view()});
+    while (rig.loop->step() != firmware::StepResult::EndOfStream) {
+    }
+    while (rig.sink->queued() > 0) rig.sink->service();
+    got = parse(rig.link.sent, counters);
+    CHECK(got.size() == 3);
+    CHECK(rig.sink->counters().profiles_over_budget == 3);
+}
+
 TEST_CASE("command link: device info, a setting set, a refused setting naming the field, a table uploaded in chunks",
           "[firmware][commands]") {
     Rig rig;
