@@ -9,12 +9,15 @@
 #include "../../firmware/core/frame_loop.hpp"
 #include "../unit/golden_io.hpp"
 #include "fake_board.hpp"
+#include "golden_input.hpp"
 
 using namespace slv;
 using slv::test::firmware::BytesStorage;
 using slv::test::firmware::CountingWatchdog;
 using slv::test::firmware::FakeCamera;
 using slv::test::firmware::FakeLink;
+using slv::test::firmware::GoldenInput;
+using slv::test::firmware::read_golden_input;
 using slv::test::firmware::ScriptedFrame;
 using slv::test::firmware::SteppingClock;
 
@@ -41,30 +44,6 @@ public:
     std::vector<std::uint8_t> bytes;
     void receive(std::span<const std::uint8_t> in) override { bytes.insert(bytes.end(), in.begin(), in.end()); }
 };
-
-struct GoldenInput {
-    firmware::LoopSettings settings{};
-    std::vector<std::uint8_t> tables[2];
-    test::golden::Frame frame;
-};
-
-GoldenInput read_golden(const std::string& name) {
-    const std::string dir = SLV_GOLDEN_DIR;
-    GoldenInput in;
-    std::string expected;
-    REQUIRE(test::golden::read_text(dir + "/" + name + ".expected", expected));
-    REQUIRE(test::golden::parse_settings(expected, in.settings.extraction));
-    std::string t1;
-    std::string t2;
-    REQUIRE(test::golden::parse_tables(expected, t1, t2));
-    std::string bytes;
-    REQUIRE(test::golden::read_text(dir + "/" + t1, bytes));
-    in.tables[0].assign(bytes.begin(), bytes.end());
-    REQUIRE(test::golden::read_text(dir + "/" + t2, bytes));
-    in.tables[1].assign(bytes.begin(), bytes.end());
-    REQUIRE(test::golden::read_pgm(dir + "/" + name + ".pgm", in.frame));
-    return in;
-}
 
 struct Rig {
     FakeCamera camera;
@@ -108,7 +87,7 @@ TEST_CASE("loop settings: a refusal names the field and keeps the previous setti
 
 TEST_CASE("without tables every frame is dropped as not configured, and the tables' state says why", "[firmware]") {
     Rig rig;
-    GoldenInput in = read_golden("straight_pipe_noisy");
+    GoldenInput in = read_golden_input("straight_pipe_noisy");
     const stripe::SettingsCheck check = rig.loop->configure(in.settings);
     CHECK_FALSE(check.ok);  // the extractor refuses a geometry without tables
     CHECK_FALSE(rig.loop->configured());
@@ -125,7 +104,7 @@ TEST_CASE("without tables every frame is dropped as not configured, and the tabl
 
 TEST_CASE("a damaged stored table is refused with its problem named", "[firmware]") {
     Rig rig;
-    GoldenInput in = read_golden("straight_pipe_noisy");
+    GoldenInput in = read_golden_input("straight_pipe_noisy");
     rig.storage.tables[0] = in.tables[0];
     rig.storage.tables[1] = in.tables[1];
     rig.storage.tables[1][100] ^= 0x01;  // a node byte: the CRC no longer matches
@@ -141,7 +120,7 @@ TEST_CASE("golden frames through the loop: the sink gets the extractor's own res
     for (const char* name : {"straight_pipe_noisy", "one_stripe"}) {
         INFO(name);
         Rig rig;
-        GoldenInput in = read_golden(name);
+        GoldenInput in = read_golden_input(name);
         rig.storage.tables[0] = in.tables[0];
         rig.storage.tables[1] = in.tables[1];
         REQUIRE(rig.loop->configure(in.settings).ok);
@@ -179,7 +158,7 @@ TEST_CASE("golden frames through the loop: the sink gets the extractor's own res
 
 TEST_CASE("drops are counted per reason and every frame seen is emitted or dropped", "[firmware]") {
     Rig rig;
-    GoldenInput in = read_golden("one_stripe");
+    GoldenInput in = read_golden_input("one_stripe");
     rig.storage.tables[0] = in.tables[0];
     rig.storage.tables[1] = in.tables[1];
     REQUIRE(rig.loop->configure(in.settings).ok);
@@ -213,7 +192,7 @@ TEST_CASE("drops are counted per reason and every frame seen is emitted or dropp
 
 TEST_CASE("a stage longer than the frame period is an overrun; a watchdog expiry is counted", "[firmware]") {
     Rig rig;
-    GoldenInput in = read_golden("one_stripe");
+    GoldenInput in = read_golden_input("one_stripe");
     rig.storage.tables[0] = in.tables[0];
     rig.storage.tables[1] = in.tables[1];
     in.settings.frame_period_us = 1000;

@@ -14,6 +14,7 @@
 #include "../../firmware/core/packet_sink.hpp"
 #include "../unit/golden_io.hpp"
 #include "fake_board.hpp"
+#include "golden_input.hpp"
 #include "slv/checksum/crc32.hpp"
 #include "slv/protocol/command_types.hpp"
 #include "slv/protocol/commands.hpp"
@@ -27,34 +28,12 @@ using slv::test::firmware::BytesStorage;
 using slv::test::firmware::CountingWatchdog;
 using slv::test::firmware::FakeCamera;
 using slv::test::firmware::FakeLink;
+using slv::test::firmware::GoldenInput;
+using slv::test::firmware::read_golden_input;
 using slv::test::firmware::ScriptedFrame;
 using slv::test::firmware::SteppingClock;
 
 namespace {
-
-struct Input {
-    firmware::LoopSettings settings{};
-    std::vector<std::uint8_t> tables[2];
-    test::golden::Frame frame;
-};
-
-Input read_input(const std::string& name) {
-    const std::string dir = SLV_GOLDEN_DIR;
-    Input in;
-    std::string expected;
-    REQUIRE(test::golden::read_text(dir + "/" + name + ".expected", expected));
-    REQUIRE(test::golden::parse_settings(expected, in.settings.extraction));
-    std::string t1;
-    std::string t2;
-    REQUIRE(test::golden::parse_tables(expected, t1, t2));
-    std::string bytes;
-    REQUIRE(test::golden::read_text(dir + "/" + t1, bytes));
-    in.tables[0].assign(bytes.begin(), bytes.end());
-    REQUIRE(test::golden::read_text(dir + "/" + t2, bytes));
-    in.tables[1].assign(bytes.begin(), bytes.end());
-    REQUIRE(test::golden::read_pgm(dir + "/" + name + ".pgm", in.frame));
-    return in;
-}
 
 struct Rig {
     FakeCamera camera;
@@ -131,7 +110,7 @@ std::vector<protocol::Reply> replies(Rig& rig, std::size_t& from) {
 TEST_CASE("packet sink: a frame's feature and profile packets, a sequence number per packet, telemetry every N frames",
           "[firmware][packets]") {
     Rig rig;
-    const Input in = read_input("straight_pipe_noisy");
+    const GoldenInput in = read_golden_input("straight_pipe_noisy");
     rig.storage.tables[0] = in.tables[0];
     rig.storage.tables[1] = in.tables[1];
     REQUIRE(rig.loop->configure(in.settings).ok);
@@ -188,7 +167,7 @@ TEST_CASE("packet sink: a frame's feature and profile packets, a sequence number
 
 TEST_CASE("packet sink: a frame the queue cannot take is dropped whole and counted, never a partial packet", "[firmware][packets]") {
     Rig rig;
-    const Input in = read_input("straight_pipe_noisy");
+    const GoldenInput in = read_golden_input("straight_pipe_noisy");
     rig.storage.tables[0] = in.tables[0];
     rig.storage.tables[1] = in.tables[1];
     REQUIRE(rig.loop->configure(in.settings).ok);
@@ -218,7 +197,7 @@ TEST_CASE("packet sink: a frame the queue cannot take is dropped whole and count
 
 TEST_CASE("packet sink: a frame whose profiles pass the link budget goes out with its feature packet alone", "[firmware][packets]") {
     Rig rig;
-    const Input in = read_input("straight_pipe_noisy");
+    const GoldenInput in = read_golden_input("straight_pipe_noisy");
     rig.storage.tables[0] = in.tables[0];
     rig.storage.tables[1] = in.tables[1];
     REQUIRE(rig.loop->configure(in.settings).ok);
@@ -256,7 +235,7 @@ TEST_CASE("packet sink: a frame whose profiles pass the link budget goes out wit
 TEST_CASE("command link: device info, a setting set, a refused setting naming the field, a table uploaded in chunks",
           "[firmware][commands]") {
     Rig rig;
-    const Input in = read_input("straight_pipe_noisy");
+    const GoldenInput in = read_golden_input("straight_pipe_noisy");
     rig.storage.tables[1] = in.tables[1];  // laser 1's table comes by upload
     (void)rig.loop->configure(in.settings);
     CHECK_FALSE(rig.loop->telemetry().tables[0].loaded);

@@ -89,6 +89,21 @@ struct CasePackets {
     std::size_t profile_frame_size[2] = {0, 0};
 };
 
+// Configures `extractor` with the settings and sheet tables golden case `name`'s `expected` text
+// names. Empty error string when done.
+inline std::string configure_case(const std::string& golden_dir, const std::string& name, const std::string& expected,
+                                  stripe::StripeExtractor& extractor, triangulation::CompactSheetTable tables[2]) {
+    stripe::ExtractionSettings settings;
+    std::string table1;
+    std::string table2;
+    if (!golden::parse_settings(expected, settings) || !golden::parse_tables(expected, table1, table2)) return name + ": no settings";
+    if (!golden::read_table(golden_dir + "/" + table1, tables[0]) || !golden::read_table(golden_dir + "/" + table2, tables[1])) {
+        return name + ": cannot read its tables";
+    }
+    if (!extractor.configure(settings, stripe::SheetGeometry{{&tables[0], &tables[1]}}).ok) return name + ": settings refused";
+    return "";
+}
+
 // Extracts golden case `name` (frame sequence `sequence`) and encodes its packets; `check` carries
 // eq. 7 across the cases. Empty error string when done.
 inline std::string case_packets(const std::string& golden_dir, const std::string& reference_dir, const std::string& name,
@@ -100,14 +115,7 @@ inline std::string case_packets(const std::string& golden_dir, const std::string
     if (frame_at == std::string::npos) return name + ": no frame line";
     const std::string ref = expected.substr(frame_at + 7, expected.find('\n', frame_at + 1) - frame_at - 7);
     const std::string frame_path = ref.rfind("golden:", 0) == 0 ? golden_dir + "/" + ref.substr(7) : reference_dir + "/" + ref.substr(10);
-    stripe::ExtractionSettings settings;
-    std::string table1;
-    std::string table2;
-    if (!golden::parse_settings(expected, settings) || !golden::parse_tables(expected, table1, table2)) return name + ": no settings";
-    if (!golden::read_table(golden_dir + "/" + table1, tables[0]) || !golden::read_table(golden_dir + "/" + table2, tables[1])) {
-        return name + ": cannot read its tables";
-    }
-    if (!extractor.configure(settings, stripe::SheetGeometry{{&tables[0], &tables[1]}}).ok) return name + ": settings refused";
+    if (const std::string error = configure_case(golden_dir, name, expected, extractor, tables); !error.empty()) return error;
     golden::Frame frame;
     if (!golden::read_pgm(frame_path, frame)) return "cannot read " + frame_path;
     const stripe::FrameResult& r = extractor.extract(frame.view());
@@ -159,14 +167,7 @@ inline std::string configure_stream(const std::string& golden_dir, stripe::Strip
     const std::string name = kStreamCases[0];
     std::string expected;
     if (!golden::read_text(golden_dir + "/" + name + ".expected", expected)) return "cannot read " + name + ".expected";
-    stripe::ExtractionSettings settings;
-    std::string table1;
-    std::string table2;
-    if (!golden::parse_settings(expected, settings) || !golden::parse_tables(expected, table1, table2)) return name + ": no settings";
-    if (!golden::read_table(golden_dir + "/" + table1, tables[0]) || !golden::read_table(golden_dir + "/" + table2, tables[1])) {
-        return name + ": cannot read its tables";
-    }
-    if (!extractor.configure(settings, stripe::SheetGeometry{{&tables[0], &tables[1]}}).ok) return name + ": settings refused";
+    if (const std::string error = configure_case(golden_dir, name, expected, extractor, tables); !error.empty()) return error;
     return "";
 }
 
