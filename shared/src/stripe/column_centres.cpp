@@ -47,7 +47,18 @@ void column_centres(const image::ImageView& image, RowRange region, const RunCom
         }
     }
     // One pass per column walks the cross-section from the peak up and down and sums it at once.
-    const std::uint32_t stride = image.stride;
+    // Pointers step by the stride (no multiply a pixel) and the thickness bound is folded into
+    // each walk's end row: the walk up stops at max(region top, peak - max_thickness), where a
+    // cross-section is thick exactly when it got there (the same rows as testing after each step).
+    const std::int32_t stride = static_cast<std::int32_t>(image.stride);
+    const std::uint8_t threshold = settings.threshold;
+    const std::uint8_t background = settings.background;
+    const int max_thickness = settings.max_thickness;
+    // Walked pixels are > threshold: with threshold >= background their weight is gray - background
+    // without a test (the extractor's settings always; a unit test's may not).
+    const bool walk_above_background = threshold >= background;
+    const int region_top = region.top;
+    const int region_bottom = region.bottom;
     for (std::uint16_t u = 0; u < width; ++u) {
         if (scratch.best_key[u] == 0) {
             continue;
@@ -56,45 +67,55 @@ void column_centres(const image::ImageView& image, RowRange region, const RunCom
             centres.state[u] = ColumnState::Thick;  // a cross-section in both bands
             continue;
         }
-        const std::uint16_t peak_row = scratch.best_row[u];
-        const std::uint8_t* const column = image.pixels + u;
-        const auto at = [&](int v) { return column[static_cast<std::uint32_t>(v) * stride]; };
+        const int peak_row = scratch.best_row[u];
+        const std::uint8_t* const centre = image.pixels + static_cast<std::uint32_t>(peak_row) * image.stride + u;
+        std::uint8_t peak = *centre;
         Gravity g;
-        std::uint8_t peak = at(peak_row);
-        g.add(peak, settings.background, 0);
+        g.add(peak, background, 0);
+        const auto walked = [&](std::uint8_t gray, std::int32_t offset) {
+            peak = gray > peak ? gray : peak;
+            if (walk_above_background) {
+                const std::int32_t w = std::int32_t{gray} - background;
+                g.sum_w += w;
+                g.sum_dw += offset * w;
+            } else {
+                g.add(gray, background, offset);
+            }
+        };
         int top = peak_row;
-        int bottom = peak_row;
-        bool thick = false;
-        while (top > region.top && at(top - 1) > settings.threshold && !thick) {
+        const int top_stop = peak_row - max_thickness > region_top ? peak_row - max_thickness : region_top;
+        for (const std::uint8_t* p = centre - stride; top > top_stop && *p > threshold; p -= stride) {
             --top;
-            const std::uint8_t gray = at(top);
-            peak = gray > peak ? gray : peak;
-            g.add(gray, settings.background, top - peak_row);
-            thick = bottom - top + 1 > settings.max_thickness;
+            walked(*p, top - peak_row);
         }
-        while (bottom < region.bottom && at(bottom + 1) > settings.threshold && !thick) {
-            ++bottom;
-            const std::uint8_t gray = at(bottom);
-            peak = gray > peak ? gray : peak;
-            g.add(gray, settings.background, bottom - peak_row);
-            thick = bottom - top + 1 > settings.max_thickness;
+        bool thick = peak_row - top + 1 > max_thickness;
+        int bottom = peak_row;
+        if (!thick) {
+            const int bottom_stop = top + max_thickness < region_bottom ? top + max_thickness : region_bottom;
+            for (const std::uint8_t* p = centre + stride; bottom < bottom_stop && *p > threshold; p += stride) {
+                ++bottom;
+                walked(*p, bottom - peak_row);
+            }
+            thick = bottom - top + 1 > max_thickness;
         }
         centres.peak[u] = peak;
         if (thick) {
             centres.state[u] = ColumnState::Thick;
             continue;
         }
-        if (top == region.top || bottom == region.bottom) {
+        if (top == region_top || bottom == region_bottom) {
             centres.state[u] = ColumnState::Clipped;
             continue;
         }
-        const int lo = top - region.top > settings.fringe ? top - settings.fringe : region.top;
-        const int hi = region.bottom - bottom > settings.fringe ? bottom + settings.fringe : region.bottom;
-        for (int v = lo; v < top; ++v) {
-            g.add(at(v), settings.background, v - peak_row);
+        const int lo = top - region_top > settings.fringe ? top - settings.fringe : region_top;
+        const int hi = region_bottom - bottom > settings.fringe ? bottom + settings.fringe : region_bottom;
+        const std::uint8_t* p = centre + (lo - peak_row) * stride;
+        for (int v = lo; v < top; ++v, p += stride) {
+            g.add(*p, background, v - peak_row);
         }
-        for (int v = bottom + 1; v <= hi; ++v) {
-            g.add(at(v), settings.background, v - peak_row);
+        p = centre + (bottom + 1 - peak_row) * stride;
+        for (int v = bottom + 1; v <= hi; ++v, p += stride) {
+            g.add(*p, background, v - peak_row);
         }
         if (g.sum_w == 0) {
             continue;

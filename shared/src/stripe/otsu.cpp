@@ -5,35 +5,41 @@
 namespace slv::stripe {
 namespace {
 
-// Unsigned integers of 160 bits as five little-endian 32-bit limbs: the between-class variance
-// comparison needs N^2 * D with N < 2^50 and D < 2^40, and the target has no 128-bit type.
-using Wide = std::array<std::uint32_t, 5>;
+// The between-class variance comparison needs N^2 * D exactly, with N < 2^50 and D < 2^42
+// (products up to 2^142), and the target has no 128-bit type: 128- and 192-bit unsigned values
+// as 64-bit words, low word first, built from 32 x 32 -> 64 multiplies (UMULL on the M7).
+struct U128 {
+    std::uint64_t lo;
+    std::uint64_t hi;
+};
+struct U192 {
+    std::uint64_t w0;
+    std::uint64_t w1;
+    std::uint64_t w2;
+};
 
-Wide to_wide(std::uint64_t value) {
-    return {static_cast<std::uint32_t>(value), static_cast<std::uint32_t>(value >> 32), 0, 0, 0};
+U128 multiply(std::uint64_t a, std::uint64_t b) {
+    constexpr std::uint64_t low = 0xFFFFFFFFULL;
+    const std::uint64_t p00 = (a & low) * (b & low);
+    const std::uint64_t p01 = (a & low) * (b >> 32);
+    const std::uint64_t p10 = (a >> 32) * (b & low);
+    const std::uint64_t p11 = (a >> 32) * (b >> 32);
+    const std::uint64_t middle = (p00 >> 32) + (p01 & low) + (p10 & low);  // < 3 * 2^32
+    return U128{(p00 & low) | (middle << 32), p11 + (p01 >> 32) + (p10 >> 32) + (middle >> 32)};
 }
 
-// a * b, truncated to 160 bits (callers keep the product below 2^160).
-Wide multiply(const Wide& a, const Wide& b) {
-    Wide product{};
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        std::uint64_t carry = 0;
-        for (std::size_t j = 0; i + j < product.size(); ++j) {
-            const std::uint64_t cell = std::uint64_t{a[i]} * b[j] + product[i + j] + carry;
-            product[i + j] = static_cast<std::uint32_t>(cell);
-            carry = cell >> 32;
-        }
-    }
-    return product;
+// a * d, for a < 2^128 and d < 2^64 (a product below 2^192).
+U192 multiply(const U128& a, std::uint64_t d) {
+    const U128 low = multiply(a.lo, d);
+    const U128 high = multiply(a.hi, d);
+    const std::uint64_t w1 = low.hi + high.lo;
+    return U192{low.lo, w1, high.hi + (w1 < low.hi ? 1U : 0U)};
 }
 
-bool greater(const Wide& a, const Wide& b) {
-    for (std::size_t i = a.size(); i-- > 0;) {
-        if (a[i] != b[i]) {
-            return a[i] > b[i];
-        }
-    }
-    return false;
+bool greater(const U192& a, const U192& b) {
+    if (a.w2 != b.w2) return a.w2 > b.w2;
+    if (a.w1 != b.w1) return a.w1 > b.w1;
+    return a.w0 > b.w0;
 }
 
 std::uint8_t rounded_mean(std::uint64_t sum, std::uint64_t count) {
@@ -43,6 +49,29 @@ std::uint8_t rounded_mean(std::uint64_t sum, std::uint64_t count) {
 }  // namespace
 
 void histogram_of_rows(const image::ImageView& image, RowRange rows, Histogram& histogram, std::uint8_t row_step, bool accumulate) {
+    if (!accumulate) {
+        histogram.fill(0U);
+    }
+#if defined(__ARM_FEATURE_SIMD32)
+    // Cortex-M7: one table, updated in place (four instructions a pixel: extract, load, add,
+    // store; the host's partial tables below cost a fifth more here in their index offsets).
+    // Counts < 2^21.
+    for (std::uint32_t v = rows.top; v <= rows.bottom; v += row_step) {
+        const std::uint8_t* p = image.row(static_cast<std::uint16_t>(v));
+        const std::uint8_t* const end = p + image.width;
+        for (const std::uint8_t* const end4 = p + (image.width & ~3U); p != end4; p += 4) {
+            std::uint32_t a = 0;
+            std::memcpy(&a, p, 4);
+            ++histogram[a & 0xFFU];
+            ++histogram[(a >> 8) & 0xFFU];
+            ++histogram[(a >> 16) & 0xFFU];
+            ++histogram[a >> 24];
+        }
+        for (; p != end; ++p) {
+            ++histogram[*p];
+        }
+    }
+#else
     // Four interleaved partial histograms: a region is mostly a few background gray values, and
     // with one table each increment waits for the previous store to the same bin (a store-to-load
     // stall on the host). Partial counts < 2^21 each; the merged ones too.
@@ -50,7 +79,6 @@ void histogram_of_rows(const image::ImageView& image, RowRange rows, Histogram& 
     for (std::uint32_t v = rows.top; v <= rows.bottom; v += row_step) {
         const std::uint8_t* p = image.row(static_cast<std::uint16_t>(v));
         const std::uint8_t* const end = p + image.width;
-        // Eight pixels per two word loads: on the target the bin updates are the whole cost.
         for (const std::uint8_t* const end8 = p + (image.width & ~7U); p != end8; p += 8) {
             std::uint32_t a = 0;
             std::uint32_t b = 0;
@@ -70,8 +98,9 @@ void histogram_of_rows(const image::ImageView& image, RowRange rows, Histogram& 
         }
     }
     for (std::size_t g = 0; g < 256; ++g) {
-        histogram[g] = (accumulate ? histogram[g] : 0U) + partial[g] + partial[256 + g] + partial[512 + g] + partial[768 + g];
+        histogram[g] += partial[g] + partial[256 + g] + partial[512 + g] + partial[768 + g];
     }
+#endif
 }
 
 OtsuResult otsu_threshold(const Histogram& histogram) {
@@ -84,8 +113,8 @@ OtsuResult otsu_threshold(const Histogram& histogram) {
     OtsuResult result;
     // Between-class variance at threshold t is proportional to N^2 / (w0 w1) with
     // N = w0 * total_sum - total * sum0 (|N| < 2^50). Compare N_a^2 * D_b with N_b^2 * D_a exactly.
-    Wide best_numerator{};
-    Wide best_denominator = to_wide(1);
+    U128 best_numerator{0, 0};
+    std::uint64_t best_denominator = 1;
     std::uint64_t w0 = 0;
     std::uint64_t sum0 = 0;
     std::uint64_t best_w0 = 0;
@@ -100,8 +129,8 @@ OtsuResult otsu_threshold(const Histogram& histogram) {
         const auto a = static_cast<std::int64_t>(w0 * total_sum);
         const auto b = static_cast<std::int64_t>(total * sum0);
         const auto n = static_cast<std::uint64_t>(a > b ? a - b : b - a);
-        const Wide numerator = multiply(to_wide(n), to_wide(n));
-        const Wide denominator = to_wide(w0 * w1);
+        const U128 numerator = multiply(n, n);
+        const std::uint64_t denominator = w0 * w1;
         if (greater(multiply(numerator, best_denominator), multiply(best_numerator, denominator))) {
             best_numerator = numerator;
             best_denominator = denominator;

@@ -1,6 +1,6 @@
 #include "slv/stripe/row_sums.hpp"
 
-#include <cstring>
+#include "word_loads.hpp"
 
 #if defined(__ARM_FEATURE_SIMD32)
 #include <arm_acle.h>
@@ -13,21 +13,16 @@ std::uint32_t sum_row(const std::uint8_t* row, std::uint16_t width) {
     const std::uint8_t* p = row;
     const std::uint8_t* const end = row + width;
 #if defined(__ARM_FEATURE_SIMD32)
-    // Cortex-M7: one USADA8 adds four bytes (|x - 0| summed), four words per iteration. memcpy
-    // into scalars compiles to word loads and keeps unaligned views legal.
-    for (const std::uint8_t* const end16 = row + (width & ~15U); p != end16; p += 16) {
-        std::uint32_t a = 0;
-        std::uint32_t b = 0;
-        std::uint32_t c = 0;
-        std::uint32_t d = 0;
-        std::memcpy(&a, p, 4);
-        std::memcpy(&b, p + 4, 4);
-        std::memcpy(&c, p + 8, 4);
-        std::memcpy(&d, p + 12, 4);
-        sum = __usada8(a, 0U, sum);
-        sum = __usada8(b, 0U, sum);
-        sum = __usada8(c, 0U, sum);
-        sum = __usada8(d, 0U, sum);
+    // Cortex-M7: one USADA8 adds four bytes (|x - 0| summed); 32 bytes per iteration in two LDMs
+    // from the first word-aligned byte (0.4 instructions a byte; four LDRs per 16 bytes were 0.63).
+    for (; p != end && !detail::word_aligned(p); ++p) {
+        sum += *p;
+    }
+    for (const std::uint8_t* const end32 = p + ((end - p) & ~31); p != end32;) {
+        detail::Words4 w = detail::load_words4(p);
+        sum = __usada8(w.d, 0U, __usada8(w.c, 0U, __usada8(w.b, 0U, __usada8(w.a, 0U, sum))));
+        w = detail::load_words4(p);
+        sum = __usada8(w.d, 0U, __usada8(w.c, 0U, __usada8(w.b, 0U, __usada8(w.a, 0U, sum))));
     }
 #endif
     for (; p != end; ++p) {

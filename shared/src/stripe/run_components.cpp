@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "word_loads.hpp"
+
 #if defined(__ARM_FEATURE_SIMD32)
 #include <arm_acle.h>
 #elif defined(__SSE2__)
@@ -16,6 +18,23 @@ namespace {
 std::uint16_t next_above(const std::uint8_t* row, std::uint16_t u, std::uint16_t width, std::uint8_t threshold) {
 #if defined(__ARM_FEATURE_SIMD32)
     const std::uint32_t limit = 0x01010101U * threshold;
+    // Sixteen pixels per test (one LDM, four UQSUB8: 0.7 instructions a pixel, against 2.2 for a
+    // word per test) from the first aligned block; then the word test finds the word.
+    const std::uint8_t* p = row + ((u + 15U) & ~15U);
+    if (detail::word_aligned(row) && u + 16U <= width) {
+        for (; u & 15U; u = static_cast<std::uint16_t>(u + 1)) {
+            if (row[u] > threshold) return u;
+        }
+        const std::uint8_t* const end16 = row + (width & ~15U);
+        while (p != end16) {
+            const detail::Words4 w = detail::load_words4(p);
+            if ((__uqsub8(w.a, limit) | __uqsub8(w.b, limit) | __uqsub8(w.c, limit) | __uqsub8(w.d, limit)) != 0) {
+                p -= 16;
+                break;
+            }
+        }
+        u = static_cast<std::uint16_t>(p - row);
+    }
     for (; u + 4 <= width; u = static_cast<std::uint16_t>(u + 4)) {
         std::uint32_t w = 0;
         std::memcpy(&w, row + u, 4);

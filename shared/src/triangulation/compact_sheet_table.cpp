@@ -231,7 +231,10 @@ struct CellWeights {
     const CompactNode* b;
     const CompactNode* c;
     const CompactNode* d;
-    std::int64_t wa, wb, wc, wd;
+    // Bilinear weights (size_u - fu) (size_v - fv) etc. <= 2^(su + sv) <= 2^28: int32, so that each
+    // product with a node's int32 is one 32 x 32 -> 64 multiply-accumulate (SMLAL on the M7; the
+    // int64 x int64 products cost about 250 instructions a lookup there).
+    std::int32_t wa, wb, wc, wd;
     int shift;
 };
 
@@ -256,8 +259,8 @@ CompactLookupStatus find_cell(const CompactSheetTable& table, std::int32_t u_q8,
         if (j > table.nodes_v - 1 || (v_rel & ((1 << sv) - 1)) != 0) return CompactLookupStatus::OutsideTable;
         j = table.nodes_v - 2;
     }
-    const std::int64_t size_u = std::int64_t{1} << su, size_v = std::int64_t{1} << sv;
-    const std::int64_t fu = u_q8 - (i << su), fv = v_rel - (j << sv);  // 0..size
+    const std::int32_t size_u = std::int32_t{1} << su, size_v = std::int32_t{1} << sv;
+    const std::int32_t fu = u_q8 - (i << su), fv = v_rel - (j << sv);  // 0..size
     cell.a = &table.nodes[j * table.nodes_u + i];
     cell.b = &table.nodes[j * table.nodes_u + i + 1];
     cell.c = &table.nodes[(j + 1) * table.nodes_u + i];
@@ -272,13 +275,16 @@ CompactLookupStatus find_cell(const CompactSheetTable& table, std::int32_t u_q8,
 }
 
 std::int64_t interpolate(const CellWeights& k, std::int32_t CompactNode::*field) {
-    return shift_round(k.wa * (k.a->*field) + k.wb * (k.b->*field) + k.wc * (k.c->*field) + k.wd * (k.d->*field), k.shift);
+    // Each |product| < 2^31 * 2^28; the weights add up to 2^shift, so |sum| < 2^59.
+    return shift_round(std::int64_t{k.wa} * (k.a->*field) + std::int64_t{k.wb} * (k.b->*field) +
+                           std::int64_t{k.wc} * (k.c->*field) + std::int64_t{k.wd} * (k.d->*field),
+                       k.shift);
 }
 
 }  // namespace
 
 CompactLookupStatus lookup_sheet(const CompactSheetTable& table, std::int32_t u_q8, std::int32_t v_q8, SheetCoordinates& out) {
-    CellWeights cell{};
+    CellWeights cell;  // written by find_cell when it returns Ok (no zeroing: it called memset per lookup)
     const CompactLookupStatus status = find_cell(table, u_q8, v_q8, cell);
     if (status != CompactLookupStatus::Ok) return status;
     // Interpolated values stay within the range of the four nodes: int32.
@@ -289,7 +295,7 @@ CompactLookupStatus lookup_sheet(const CompactSheetTable& table, std::int32_t u_
 
 CompactLookupStatus lookup_point(const CompactSheetTable& table, std::int32_t u_q8, std::int32_t v_q8,
                                  features::Point3Q16& out) {
-    CellWeights cell{};
+    CellWeights cell;  // written by find_cell when it returns Ok (no zeroing: it called memset per lookup)
     const CompactLookupStatus status = find_cell(table, u_q8, v_q8, cell);
     if (status != CompactLookupStatus::Ok) return status;
     const std::int64_t s = interpolate(cell, &CompactNode::s_q30);
