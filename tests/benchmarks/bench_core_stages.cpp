@@ -58,7 +58,8 @@ void stage_rows(StageState& s) {
 
 void stage_histogram(StageState& s) {
     for (std::size_t k = 0; k < 2; ++k) {
-        histogram_of_rows(s.view, s.regions[k].rows, s.histograms[k], s.settings.otsu_row_step);
+        histogram_of_rows(s.view, s.regions[k].rows, s.histograms[k], s.settings.otsu_row_step, false,
+                          kOtsuColumnStep);
     }
 }
 

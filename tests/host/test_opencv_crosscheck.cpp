@@ -301,13 +301,18 @@ TEST_CASE("Otsu: the core's threshold equals cv::threshold(THRESH_OTSU) on every
             const StripeProfile& s = core.stripes[laser];
             const ReferenceStripe& r = reference.stripes[laser];
             const cv::Mat region = region_of(c, s);
-            // Every row, and every otsu_row_step-th row as the extractor samples them.
-            for (const std::uint8_t step : {std::uint8_t{1}, c.settings.otsu_row_step}) {
-                INFO("frame " << c.name << ", laser " << laser + 1 << ", row step " << int{step});
+            // Every pixel, every otsu_row_step-th row, and that on every second column as the
+            // extractor samples them.
+            const std::uint8_t row_step = c.settings.otsu_row_step;
+            const std::pair<std::uint8_t, std::uint8_t> samplings[] = {{1, 1}, {row_step, 1}, {row_step, slv::stripe::kOtsuColumnStep}};
+            for (const auto& [step, column_step] : samplings) {
+                INFO("frame " << c.name << ", laser " << laser + 1 << ", row step " << int{step} << ", column step "
+                              << int{column_step});
                 slv::stripe::Histogram histogram{};
                 slv::stripe::histogram_of_rows(slv::opencv_reference::image_view(c.image),
-                                               {s.region_top, s.region_bottom}, histogram, step);
-                const cv::Mat sampled = slv::opencv_reference::every_nth_row(region, step);
+                                               {s.region_top, s.region_bottom}, histogram, step, false, column_step);
+                const cv::Mat sampled =
+                    slv::opencv_reference::every_nth_column(slv::opencv_reference::every_nth_row(region, step), column_step);
                 const slv::stripe::OtsuResult otsu = slv::stripe::otsu_threshold(histogram);
                 CHECK(int{otsu.threshold} == slv::opencv_reference::otsu_threshold_opencv(sampled));
                 const cv::Mat cv_histogram = slv::opencv_reference::gray_histogram(sampled);

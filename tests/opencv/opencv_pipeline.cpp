@@ -5,6 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "slv/stripe/otsu.hpp"
 #include "slv/stripe/stripe_regions.hpp"
 #include "slv/triangulation/compact_sheet_table.hpp"
 
@@ -203,8 +204,9 @@ void extract_stripe(const cv::Mat& frame, const stripe::StripeRegion& found, con
     if (!stripe.separable) {
         return;
     }
-    // Otsu's threshold and the class means from the rows the core samples (otsu_row_step).
-    const cv::Mat sampled = every_nth_row(region, settings.otsu_row_step);
+    // Otsu's threshold and the class means from the pixels the core samples (every otsu_row_step-th
+    // row, every kOtsuColumnStep-th column).
+    const cv::Mat sampled = every_nth_column(every_nth_row(region, settings.otsu_row_step), slv::stripe::kOtsuColumnStep);
     stripe.otsu = otsu_threshold_opencv(sampled);
     const cv::Mat histogram = gray_histogram(sampled);
     stripe.background_mean = rounded_mean_of_bins(histogram, 0, stripe.otsu);
@@ -226,6 +228,15 @@ cv::Mat every_nth_row(const cv::Mat& image, int step) {
     CV_Assert(step >= 1);
     const int rows = (image.rows + step - 1) / step;
     return cv::Mat(rows, image.cols, image.type(), image.data, image.step[0] * static_cast<std::size_t>(step));
+}
+
+cv::Mat every_nth_column(const cv::Mat& image, int step) {
+    CV_Assert(step >= 1 && image.type() == CV_8UC1);
+    cv::Mat out(image.rows, (image.cols + step - 1) / step, CV_8UC1);
+    for (int v = 0; v < image.rows; ++v) {
+        for (int k = 0; k < out.cols; ++k) out.at<std::uint8_t>(v, k) = image.at<std::uint8_t>(v, k * step);
+    }
+    return out;
 }
 
 int otsu_threshold_opencv(const cv::Mat& region) {

@@ -74,6 +74,8 @@ void run_reference_pipeline(const cv::Mat& frame, const stripe::ExtractionSettin
 // Pieces of the pipeline, exposed for the cross-check tests.
 // Rows 0, step, 2 step, ... of `image` as a strided view (no copy): the rows Otsu's histogram samples.
 [[nodiscard]] cv::Mat every_nth_row(const cv::Mat& image, int step);
+// Every step-th column of an image from column 0, as a copy (a column sampling has no view).
+[[nodiscard]] cv::Mat every_nth_column(const cv::Mat& image, int step);
 // Otsu's threshold as cv::threshold(THRESH_OTSU) returns it (foreground is gray > threshold).
 [[nodiscard]] int otsu_threshold_opencv(const cv::Mat& region);
 // 256-bin gray histogram of an 8-bit image (cv::calcHist; CV_32F counts, exact below 2^24).

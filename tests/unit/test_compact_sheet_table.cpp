@@ -343,3 +343,40 @@ TEST_CASE("compact tables: after a refused reload the extractor gives no 3D and 
     CHECK_FALSE(extractor->configure(settings, geometry).ok);
     check_absent(extractor->extract(frame.view()));
 }
+
+TEST_CASE("compact tables: lookups through a cursor equal plain lookups bit for bit", "[triangulation]") {
+    auto table = std::make_unique<triangulation::CompactSheetTable>();
+    for (const char* stem : {"triangulation_laser1", "triangulation_laser2"}) {
+        std::vector<std::uint8_t> bytes;
+        REQUIRE(read_bytes(std::string(SLV_GOLDEN_DIR) + "/" + stem + ".table", bytes));
+        REQUIRE(triangulation::load_table(bytes.data(), static_cast<unsigned>(bytes.size()), *table) ==
+                triangulation::CompactTableProblem::None);
+        const std::int32_t width_q8 = std::int32_t{table->image_width} << 8, height_q8 = std::int32_t{table->image_height} << 8;
+        // Stripe-like walks along u: v drifts and jumps (cell rows change, some points fall outside
+        // the table or in holes), u steps by 1 px and sometimes lands on node columns exactly.
+        int ok = 0, other = 0, mismatches = 0;
+        std::uint32_t state = 12345U;
+        const auto next = [&state] { return state = state * 1664525U + 1013904223U; };
+        for (int walk = 0; walk < 60; ++walk) {
+            triangulation::SheetCursor cursor;
+            std::int32_t v = static_cast<std::int32_t>(next() % static_cast<std::uint32_t>(height_q8 + 512)) - 256;
+            for (std::int32_t u = -512; u < width_q8 + 512; u += 256) {
+                v += static_cast<std::int32_t>(next() % 97U) - 48;
+                if (next() % 50U == 0) v += static_cast<std::int32_t>(next() % 8192U) - 4096;
+                triangulation::SheetCoordinates plain{-1, -1};
+                triangulation::SheetCoordinates cursored{-1, -1};
+                const auto a = triangulation::lookup_sheet(*table, u, v, plain);
+                const auto b = triangulation::lookup_sheet(*table, u, v, cursored, cursor);
+                if (a != b || (a == triangulation::CompactLookupStatus::Ok &&
+                               (plain.s_q30 != cursored.s_q30 || plain.w_q36 != cursored.w_q36))) {
+                    ++mismatches;
+                }
+                (a == triangulation::CompactLookupStatus::Ok ? ok : other) += 1;
+            }
+        }
+        CAPTURE(stem, ok, other);
+        CHECK(ok > 10000);
+        CHECK(other > 1000);
+        CHECK(mismatches == 0);
+    }
+}

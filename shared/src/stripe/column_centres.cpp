@@ -17,46 +17,52 @@ struct Gravity {
     }
 };
 
-}  // namespace
+// Walks the cross-section of one column from its peak up, then down, over pixels > threshold,
+// adding each to g; returns whether it is thicker than max_thickness (the walk then stops). The
+// walk up ends at max(region_top, peak_row - max_thickness), where a cross-section is thick exactly
+// when it got there (the same rows as a test after each step); the walk down likewise. With
+// `above_background` (threshold >= background) every walked pixel weighs gray - background without
+// a test; the flag is a template parameter so that the loops carry no test of it.
+template <bool above_background>
+bool walk_cross_section(const std::uint8_t* centre, std::int32_t stride, int peak_row, int region_top, int region_bottom,
+                        std::uint8_t threshold, std::uint8_t background, int max_thickness, int& top, int& bottom,
+                        std::uint8_t& peak, Gravity& g) {
+    const auto walked = [&](std::uint8_t gray, std::int32_t offset) {
+        peak = gray > peak ? gray : peak;
+        if constexpr (above_background) {
+            const std::int32_t w = std::int32_t{gray} - background;
+            g.sum_w += w;
+            g.sum_dw += offset * w;
+        } else {
+            g.add(gray, background, offset);
+        }
+    };
+    const int top_stop = peak_row - max_thickness > region_top ? peak_row - max_thickness : region_top;
+    std::int32_t offset = 0;
+    for (const std::uint8_t* p = centre - stride; top > top_stop && *p > threshold; p -= stride) {
+        --top;
+        walked(*p, --offset);
+    }
+    if (peak_row - top + 1 > max_thickness) return true;
+    const int bottom_stop = top + max_thickness < region_bottom ? top + max_thickness : region_bottom;
+    offset = 0;
+    for (const std::uint8_t* p = centre + stride; bottom < bottom_stop && *p > threshold; p += stride) {
+        ++bottom;
+        walked(*p, ++offset);
+    }
+    return bottom - top + 1 > max_thickness;
+}
 
-void column_centres(const image::ImageView& image, RowRange region, const RunComponents& components,
-                    const CentreSettings& settings, ColumnScratch& scratch, ColumnCentres& centres, bool merge) {
+// One pass over the columns: each column's cross-section walked from the peak up and down and
+// summed at once, by pointer (no multiply a pixel).
+template <bool above_background>
+void centre_pass(const image::ImageView& image, RowRange region, const CentreSettings& settings, const ColumnScratch& scratch,
+                 ColumnCentres& centres, bool merge) {
     const std::uint16_t width = image.width;
-    for (std::uint16_t u = 0; u < width; ++u) {
-        scratch.best_key[u] = 0;
-        if (merge) continue;
-        centres.state[u] = ColumnState::Empty;
-        centres.v_q8[u] = 0;
-        centres.peak[u] = 0;
-    }
-    // The largest component in a column wins (a stripe beats a blob that survived the area filter);
-    // within it, the brightest pixel, the upper one on ties.
-    for (std::uint16_t i = 0; i < components.run_count(); ++i) {
-        if (!components.kept(i)) {
-            continue;
-        }
-        const PixelRun& run = components.run(i);
-        const std::uint32_t area_key = components.component_area(i) << 8;
-        const std::uint8_t* row = image.row(run.row);
-        for (std::uint16_t u = run.first; u <= run.last; ++u) {
-            const std::uint32_t key = area_key | row[u];
-            if (key > scratch.best_key[u]) {  // strictly better: the upper pixel wins ties
-                scratch.best_key[u] = key;
-                scratch.best_row[u] = run.row;
-            }
-        }
-    }
-    // One pass per column walks the cross-section from the peak up and down and sums it at once.
-    // Pointers step by the stride (no multiply a pixel) and the thickness bound is folded into
-    // each walk's end row: the walk up stops at max(region top, peak - max_thickness), where a
-    // cross-section is thick exactly when it got there (the same rows as testing after each step).
     const std::int32_t stride = static_cast<std::int32_t>(image.stride);
     const std::uint8_t threshold = settings.threshold;
     const std::uint8_t background = settings.background;
     const int max_thickness = settings.max_thickness;
-    // Walked pixels are > threshold: with threshold >= background their weight is gray - background
-    // without a test (the extractor's settings always; a unit test's may not).
-    const bool walk_above_background = threshold >= background;
     const int region_top = region.top;
     const int region_bottom = region.bottom;
     for (std::uint16_t u = 0; u < width; ++u) {
@@ -72,32 +78,10 @@ void column_centres(const image::ImageView& image, RowRange region, const RunCom
         std::uint8_t peak = *centre;
         Gravity g;
         g.add(peak, background, 0);
-        const auto walked = [&](std::uint8_t gray, std::int32_t offset) {
-            peak = gray > peak ? gray : peak;
-            if (walk_above_background) {
-                const std::int32_t w = std::int32_t{gray} - background;
-                g.sum_w += w;
-                g.sum_dw += offset * w;
-            } else {
-                g.add(gray, background, offset);
-            }
-        };
         int top = peak_row;
-        const int top_stop = peak_row - max_thickness > region_top ? peak_row - max_thickness : region_top;
-        for (const std::uint8_t* p = centre - stride; top > top_stop && *p > threshold; p -= stride) {
-            --top;
-            walked(*p, top - peak_row);
-        }
-        bool thick = peak_row - top + 1 > max_thickness;
         int bottom = peak_row;
-        if (!thick) {
-            const int bottom_stop = top + max_thickness < region_bottom ? top + max_thickness : region_bottom;
-            for (const std::uint8_t* p = centre + stride; bottom < bottom_stop && *p > threshold; p += stride) {
-                ++bottom;
-                walked(*p, bottom - peak_row);
-            }
-            thick = bottom - top + 1 > max_thickness;
-        }
+        const bool thick = walk_cross_section<above_background>(centre, stride, peak_row, region_top, region_bottom, threshold,
+                                                                background, max_thickness, top, bottom, peak, g);
         centres.peak[u] = peak;
         if (thick) {
             centres.state[u] = ColumnState::Thick;
@@ -127,6 +111,44 @@ void column_centres(const image::ImageView& image, RowRange region, const RunCom
         centres.v_q8[u] = static_cast<std::int32_t>((static_cast<std::uint32_t>(lo) << 8) +
                                                     (from_lo * 256U + sum_w / 2U) / sum_w);
         centres.state[u] = ColumnState::Valid;
+    }
+}
+
+}  // namespace
+
+void column_centres(const image::ImageView& image, RowRange region, const RunComponents& components,
+                    const CentreSettings& settings, ColumnScratch& scratch, ColumnCentres& centres, bool merge) {
+    const std::uint16_t width = image.width;
+    for (std::uint16_t u = 0; u < width; ++u) {
+        scratch.best_key[u] = 0;
+        if (merge) continue;
+        centres.state[u] = ColumnState::Empty;
+        centres.v_q8[u] = 0;
+        centres.peak[u] = 0;
+    }
+    // The largest component in a column wins (a stripe beats a blob that survived the area filter);
+    // within it, the brightest pixel, the upper one on ties.
+    for (std::uint16_t i = 0; i < components.run_count(); ++i) {
+        if (!components.kept(i)) {
+            continue;
+        }
+        const PixelRun& run = components.run(i);
+        const std::uint32_t area_key = components.component_area(i) << 8;
+        const std::uint8_t* row = image.row(run.row);
+        for (std::uint16_t u = run.first; u <= run.last; ++u) {
+            const std::uint32_t key = area_key | row[u];
+            if (key > scratch.best_key[u]) {  // strictly better: the upper pixel wins ties
+                scratch.best_key[u] = key;
+                scratch.best_row[u] = run.row;
+            }
+        }
+    }
+    // Walked pixels are > threshold: with threshold >= background their weight is gray - background
+    // without a test (the extractor's settings always; a unit test's may not).
+    if (settings.threshold >= settings.background) {
+        centre_pass<true>(image, region, settings, scratch, centres, merge);
+    } else {
+        centre_pass<false>(image, region, settings, scratch, centres, merge);
     }
 }
 

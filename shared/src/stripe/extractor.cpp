@@ -464,9 +464,11 @@ void StripeExtractor::extract_stripe(const image::ImageView& frame, const Stripe
         profile.band_gap_top = static_cast<std::uint16_t>(region.bands[0].bottom + 1);
         profile.band_gap_bottom = static_cast<std::uint16_t>(region.bands[1].top - 1);
     }
-    // Otsu over all the region's bands (they share no rows: counts stay < 2^21).
+    // Otsu over all the region's bands (they share no rows: counts stay < 2^21), on every fourth
+    // column of every otsu_row_step-th row: still some 10,000-30,000 pixels a region, at a quarter
+    // of the cost (on every pixel of those rows, the histogram was the M7's second-largest stage).
     for (std::uint8_t b = 0; b < region.band_count; ++b) {
-        histogram_of_rows(frame, region.bands[b], histogram_, settings_.otsu_row_step, b > 0);
+        histogram_of_rows(frame, region.bands[b], histogram_, settings_.otsu_row_step, b > 0, kOtsuColumnStep);
     }
     const OtsuResult otsu = otsu_threshold(histogram_);
     profile.threshold = otsu.threshold;

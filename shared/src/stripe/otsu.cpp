@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "word_loads.hpp"
+
 namespace slv::stripe {
 namespace {
 
@@ -48,9 +50,53 @@ std::uint8_t rounded_mean(std::uint64_t sum, std::uint64_t count) {
 
 }  // namespace
 
-void histogram_of_rows(const image::ImageView& image, RowRange rows, Histogram& histogram, std::uint8_t row_step, bool accumulate) {
+namespace {
+
+// Every second (step 2) or fourth (step 4) pixel of a row from column 0: bytes 0 and 2, or byte
+// 0, of each word.
+template <unsigned step>
+void histogram_of_sampled_columns(const std::uint8_t* p, std::uint16_t width, Histogram& histogram) {
+    static_assert(step == 2 || step == 4);
+    const std::uint8_t* const end = p + width;
+#if defined(__ARM_FEATURE_SIMD32)
+    if (detail::word_aligned(p)) {
+        for (const std::uint8_t* const end16 = p + (width & ~15U); p != end16;) {
+            const detail::Words4 w = detail::load_words4(p);
+            ++histogram[w.a & 0xFFU];
+            ++histogram[w.b & 0xFFU];
+            ++histogram[w.c & 0xFFU];
+            ++histogram[w.d & 0xFFU];
+            if constexpr (step == 2) {
+                ++histogram[(w.a >> 16) & 0xFFU];
+                ++histogram[(w.b >> 16) & 0xFFU];
+                ++histogram[(w.c >> 16) & 0xFFU];
+                ++histogram[(w.d >> 16) & 0xFFU];
+            }
+        }
+    }
+#endif
+    for (; p < end; p += step) {
+        ++histogram[*p];
+    }
+}
+
+}  // namespace
+
+void histogram_of_rows(const image::ImageView& image, RowRange rows, Histogram& histogram, std::uint8_t row_step, bool accumulate,
+                       std::uint8_t column_step) {
     if (!accumulate) {
         histogram.fill(0U);
+    }
+    if (column_step == 2 || column_step == 4) {
+        for (std::uint32_t v = rows.top; v <= rows.bottom; v += row_step) {
+            const std::uint8_t* row = image.row(static_cast<std::uint16_t>(v));
+            if (column_step == 2) {
+                histogram_of_sampled_columns<2>(row, image.width, histogram);
+            } else {
+                histogram_of_sampled_columns<4>(row, image.width, histogram);
+            }
+        }
+        return;
     }
 #if defined(__ARM_FEATURE_SIMD32)
     // Cortex-M7: one table, updated in place (four instructions a pixel: extract, load, add,
@@ -120,6 +166,10 @@ OtsuResult otsu_threshold(const Histogram& histogram) {
     std::uint64_t best_w0 = 0;
     std::uint64_t best_sum0 = 0;
     for (std::uint32_t t = 0; t < 256; ++t) {
+        // An empty bin leaves w0 and sum0, so the variance, as at t - 1: never strictly greater.
+        if (histogram[t] == 0) {
+            continue;
+        }
         w0 += histogram[t];
         sum0 += std::uint64_t{t} * histogram[t];
         const std::uint64_t w1 = total - w0;

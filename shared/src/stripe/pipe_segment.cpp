@@ -632,12 +632,14 @@ void find_pipe_segment(const ColumnCentres& centres, std::uint16_t width, const 
     const std::int64_t w_near = (std::int64_t{1} << 36) / settings.min_depth_mm;
     const std::int64_t w_far = (std::int64_t{1} << 36) / settings.max_depth_mm;
     std::uint16_t valid = 0;
+    triangulation::SheetCursor cursor;  // neighbouring columns share a table cell
     for (std::uint16_t u = 0; u < width; ++u) {
         classes[u] = ColumnClass::None;
         search.on_sheet[u] = false;
         if (centres.state[u] != ColumnState::Valid) continue;
         triangulation::SheetCoordinates c{};
-        if (triangulation::lookup_sheet(sheet, std::int32_t{u} << 8, centres.v_q8[u], c) != triangulation::CompactLookupStatus::Ok ||
+        if (triangulation::lookup_sheet(sheet, std::int32_t{u} << 8, centres.v_q8[u], c, cursor) !=
+                triangulation::CompactLookupStatus::Ok ||
             c.w_q36 > w_near || c.w_q36 < w_far) {
             ++search.columns_off_sheet;
             continue;

@@ -13,16 +13,15 @@ std::uint32_t sum_row(const std::uint8_t* row, std::uint16_t width) {
     const std::uint8_t* p = row;
     const std::uint8_t* const end = row + width;
 #if defined(__ARM_FEATURE_SIMD32)
-    // Cortex-M7: one USADA8 adds four bytes (|x - 0| summed); 32 bytes per iteration in two LDMs
-    // from the first word-aligned byte (0.4 instructions a byte; four LDRs per 16 bytes were 0.63).
+    // Cortex-M7: one USADA8 adds four bytes (|x - 0| summed); 32 bytes per iteration in one LDM
+    // from the first word-aligned byte (0.34 instructions a byte; four LDRs per 16 bytes were 0.63).
     for (; p != end && !detail::word_aligned(p); ++p) {
         sum += *p;
     }
     for (const std::uint8_t* const end32 = p + ((end - p) & ~31); p != end32;) {
-        detail::Words4 w = detail::load_words4(p);
-        sum = __usada8(w.d, 0U, __usada8(w.c, 0U, __usada8(w.b, 0U, __usada8(w.a, 0U, sum))));
-        w = detail::load_words4(p);
-        sum = __usada8(w.d, 0U, __usada8(w.c, 0U, __usada8(w.b, 0U, __usada8(w.a, 0U, sum))));
+        const detail::Words8 w = detail::load_words8(p);
+        sum = __usada8(w.low.d, 0U, __usada8(w.low.c, 0U, __usada8(w.low.b, 0U, __usada8(w.low.a, 0U, sum))));
+        sum = __usada8(w.high.d, 0U, __usada8(w.high.c, 0U, __usada8(w.high.b, 0U, __usada8(w.high.a, 0U, sum))));
     }
 #endif
     for (; p != end; ++p) {

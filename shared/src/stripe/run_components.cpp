@@ -18,22 +18,32 @@ namespace {
 std::uint16_t next_above(const std::uint8_t* row, std::uint16_t u, std::uint16_t width, std::uint8_t threshold) {
 #if defined(__ARM_FEATURE_SIMD32)
     const std::uint32_t limit = 0x01010101U * threshold;
-    // Sixteen pixels per test (one LDM, four UQSUB8: 0.7 instructions a pixel, against 2.2 for a
-    // word per test) from the first aligned block; then the word test finds the word.
-    const std::uint8_t* p = row + ((u + 15U) & ~15U);
-    if (detail::word_aligned(row) && u + 16U <= width) {
-        for (; u & 15U; u = static_cast<std::uint16_t>(u + 1)) {
+    // 32 pixels per test (one LDM, eight UQSUB8: 0.6 instructions a pixel, against 2.2 for a word
+    // per test) from the first 32-byte boundary, reached by bytes to a word and words from there;
+    // a test that finds a pixel leaves it to the word test below.
+    if (detail::word_aligned(row)) {
+        for (; (u & 3U) != 0 && u < width; u = static_cast<std::uint16_t>(u + 1)) {
             if (row[u] > threshold) return u;
         }
-        const std::uint8_t* const end16 = row + (width & ~15U);
-        while (p != end16) {
-            const detail::Words4 w = detail::load_words4(p);
-            if ((__uqsub8(w.a, limit) | __uqsub8(w.b, limit) | __uqsub8(w.c, limit) | __uqsub8(w.d, limit)) != 0) {
-                p -= 16;
-                break;
-            }
+        for (; (u & 31U) != 0 && u + 4U <= width; u = static_cast<std::uint16_t>(u + 4)) {
+            std::uint32_t w = 0;
+            std::memcpy(&w, row + u, 4);
+            if (__uqsub8(w, limit) != 0) break;
         }
-        u = static_cast<std::uint16_t>(p - row);
+        if ((u & 31U) == 0) {
+            const std::uint8_t* p = row + u;
+            const std::uint8_t* const end32 = row + (width & ~31U);
+            while (p < end32) {
+                const detail::Words8 w = detail::load_words8(p);
+                if ((__uqsub8(w.low.a, limit) | __uqsub8(w.low.b, limit) | __uqsub8(w.low.c, limit) | __uqsub8(w.low.d, limit) |
+                     __uqsub8(w.high.a, limit) | __uqsub8(w.high.b, limit) | __uqsub8(w.high.c, limit) |
+                     __uqsub8(w.high.d, limit)) != 0) {
+                    p -= 32;
+                    break;
+                }
+            }
+            u = static_cast<std::uint16_t>(p - row);
+        }
     }
     for (; u + 4 <= width; u = static_cast<std::uint16_t>(u + 4)) {
         std::uint32_t w = 0;

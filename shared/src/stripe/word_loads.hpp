@@ -38,6 +38,33 @@ inline Words4 load_words4(const std::uint8_t*& p) {
 #endif
 }
 
+struct Words8 {
+    Words4 low;
+    Words4 high;
+};
+
+// As load_words4, 32 bytes in one LDM of eight registers.
+inline Words8 load_words8(const std::uint8_t*& p) {
+#if defined(__ARM_ARCH_7EM__) && defined(__thumb2__)
+    register std::uint32_t a asm("r4");
+    register std::uint32_t b asm("r5");
+    register std::uint32_t c asm("r6");
+    register std::uint32_t d asm("r8");
+    register std::uint32_t e asm("r9");
+    register std::uint32_t f asm("r10");
+    register std::uint32_t g asm("r11");
+    register std::uint32_t h asm("r12");
+    asm volatile("ldm %8!, {r4, r5, r6, r8, r9, r10, r11, r12}"
+                 : "=&r"(a), "=&r"(b), "=&r"(c), "=&r"(d), "=&r"(e), "=&r"(f), "=&r"(g), "=&r"(h), "+r"(p)
+                 :
+                 : "memory");
+    return Words8{{a, b, c, d}, {e, f, g, h}};
+#else
+    const Words4 low = load_words4(p);
+    return Words8{low, load_words4(p)};
+#endif
+}
+
 [[nodiscard]] inline bool word_aligned(const std::uint8_t* p) { return (reinterpret_cast<std::uintptr_t>(p) & 3U) == 0; }
 
 }  // namespace slv::stripe::detail

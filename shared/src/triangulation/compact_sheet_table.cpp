@@ -238,7 +238,10 @@ struct CellWeights {
     int shift;
 };
 
-CompactLookupStatus find_cell(const CompactSheetTable& table, std::int32_t u_q8, std::int32_t v_q8, CellWeights& cell) {
+// Inlined into both lookups: called once a column with a centre, a call and the weights in memory
+// cost the M7 about a third of a lookup.
+[[gnu::always_inline]] inline CompactLookupStatus find_cell(const CompactSheetTable& table, std::int32_t u_q8, std::int32_t v_q8,
+                                                        CellWeights& cell) {
     // A table never loaded, or refused and cleared (clear_header), has image_width and image_height
     // 0: every pixel is outside it below, so no per-lookup has_cells() test is needed (it cost about
     // 10,000 M7 instructions a frame). A table with fewer than 2 node rows or columns never passes
@@ -274,7 +277,7 @@ CompactLookupStatus find_cell(const CompactSheetTable& table, std::int32_t u_q8,
     return CompactLookupStatus::Ok;
 }
 
-std::int64_t interpolate(const CellWeights& k, std::int32_t CompactNode::*field) {
+[[gnu::always_inline]] inline std::int64_t interpolate(const CellWeights& k, std::int32_t CompactNode::*field) {
     // Each |product| < 2^31 * 2^28; the weights add up to 2^shift, so |sum| < 2^59.
     return shift_round(std::int64_t{k.wa} * (k.a->*field) + std::int64_t{k.wb} * (k.b->*field) +
                            std::int64_t{k.wc} * (k.c->*field) + std::int64_t{k.wd} * (k.d->*field),
@@ -290,6 +293,40 @@ CompactLookupStatus lookup_sheet(const CompactSheetTable& table, std::int32_t u_
     // Interpolated values stay within the range of the four nodes: int32.
     out.s_q30 = static_cast<std::int32_t>(interpolate(cell, &CompactNode::s_q30));
     out.w_q36 = static_cast<std::int32_t>(interpolate(cell, &CompactNode::w_q36));
+    return CompactLookupStatus::Ok;
+}
+
+CompactLookupStatus lookup_sheet(const CompactSheetTable& table, std::int32_t u_q8, std::int32_t v_q8, SheetCoordinates& out,
+                                 SheetCursor& cursor) {
+    const int su = table.step_u_log2 + 8, sv = table.step_v_log2 + 8;
+    if (u_q8 < cursor.u_first || u_q8 > cursor.u_last || v_q8 < cursor.v_first || v_q8 > cursor.v_last) {
+        CellWeights cell;
+        const CompactLookupStatus status = find_cell(table, u_q8, v_q8, cell);
+        if (status != CompactLookupStatus::Ok) return status;
+        // The pixels find_cell puts in this cell at the same offsets: from its top-left node up to
+        // (not including) the next node column and row, within the image. The closing node column
+        // and row (offset = cell size) are left to find_cell.
+        const std::int32_t i = static_cast<std::int32_t>(cell.a - table.nodes) % table.nodes_u;
+        const std::int32_t j = static_cast<std::int32_t>(cell.a - table.nodes) / table.nodes_u;
+        cursor.u_origin = i << su;
+        cursor.v_origin = (std::int32_t{table.first_row} << 8) + (j << sv);
+        cursor.u_first = cursor.u_origin;
+        cursor.v_first = cursor.v_origin;
+        const std::int32_t u_end = cursor.u_origin + (1 << su) - 1, u_max = (std::int32_t{table.image_width} - 1) * 256;
+        const std::int32_t v_end = cursor.v_origin + (1 << sv) - 1, v_max = (std::int32_t{table.image_height} - 1) * 256;
+        cursor.u_last = u_end < u_max ? u_end : u_max;
+        cursor.v_last = v_end < v_max ? v_end : v_max;
+        cursor.a = cell.a;
+        cursor.b = cell.b;
+        cursor.c = cell.c;
+        cursor.d = cell.d;
+    }
+    const std::int32_t size_u = std::int32_t{1} << su, size_v = std::int32_t{1} << sv;
+    const std::int32_t fu = u_q8 - cursor.u_origin, fv = v_q8 - cursor.v_origin;
+    const CellWeights k{cursor.a,    cursor.b, cursor.c, cursor.d, (size_u - fu) * (size_v - fv), fu * (size_v - fv),
+                        (size_u - fu) * fv, fu * fv,  su + sv};
+    out.s_q30 = static_cast<std::int32_t>(interpolate(k, &CompactNode::s_q30));
+    out.w_q36 = static_cast<std::int32_t>(interpolate(k, &CompactNode::w_q36));
     return CompactLookupStatus::Ok;
 }
 

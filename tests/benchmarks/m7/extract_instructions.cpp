@@ -77,7 +77,8 @@ int main(int argc, char** argv) {
                 }
                 const slv::stripe::RowRange rows{s.region_top, s.region_bottom};
                 if (mode == "histogram") {
-                    slv::stripe::histogram_of_rows(view, rows, histogram, settings.otsu_row_step);
+                    slv::stripe::histogram_of_rows(view, rows, histogram, settings.otsu_row_step, false,
+                                                      slv::stripe::kOtsuColumnStep);
                     checksum += histogram[s.threshold];
                 } else {
                     components.label(view, rows, slv::stripe::RunThresholds{s.threshold, s.threshold});

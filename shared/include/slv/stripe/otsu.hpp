@@ -14,11 +14,15 @@ namespace slv::stripe {
 
 using Histogram = std::array<std::uint32_t, 256>;
 
-// Histogram of every `row_step`-th row of [rows.top, rows.bottom], from rows.top; with `accumulate`
-// added to the counts already there (rows of several bands). Counts <= 1280 x 1024 < 2^21 as long
-// as the bands do not share rows.
+// The extractor's histogram samples every fourth column (histogram_of_rows' column_step).
+inline constexpr std::uint8_t kOtsuColumnStep = 4;
+
+// Histogram of every `row_step`-th row of [rows.top, rows.bottom], from rows.top, and in each row
+// of every `column_step`-th pixel from column 0 (column_step 1, 2 or 4; the cost is about four
+// instructions a counted pixel on the M7); with `accumulate` added to the counts already there (rows
+// of several bands). Counts <= 1280 x 1024 < 2^21 as long as the bands do not share rows.
 void histogram_of_rows(const image::ImageView& image, RowRange rows, Histogram& histogram, std::uint8_t row_step = 1,
-                       bool accumulate = false);
+                       bool accumulate = false, std::uint8_t column_step = 1);
 
 struct OtsuResult {
     std::uint8_t threshold = 0;        // foreground is gray > threshold

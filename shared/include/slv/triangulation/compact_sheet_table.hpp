@@ -121,6 +121,24 @@ struct SheetCoordinates {
 [[nodiscard]] CompactLookupStatus lookup_sheet(const CompactSheetTable& table, std::int32_t u_q8, std::int32_t v_q8,
                                                SheetCoordinates& out);
 
+// The last cell a lookup_sheet with a cursor found. A stripe's consecutive columns mostly stay in
+// one cell (2^step_u_log2 x 2^step_v_log2 px): there the range checks, the node addresses and the
+// hole test are skipped (about a third of a lookup on the M7). The results are those of
+// lookup_sheet without it, bit for bit. A cursor starts empty and belongs to one table: reset()
+// it (or make a new one) when the table is loaded again.
+struct SheetCursor {
+    std::int32_t u_first = 1, u_last = 0;  // pixels (Q8, inclusive) in the cell, fu = u - u_first; empty at first
+    std::int32_t v_first = 1, v_last = 0;
+    std::int32_t u_origin = 0, v_origin = 0;  // the cell's top-left node, Q8
+    const CompactNode* a = nullptr;  // its four nodes: a b / c d
+    const CompactNode* b = nullptr;
+    const CompactNode* c = nullptr;
+    const CompactNode* d = nullptr;
+    void reset() { *this = SheetCursor{}; }
+};
+[[nodiscard]] CompactLookupStatus lookup_sheet(const CompactSheetTable& table, std::int32_t u_q8, std::int32_t v_q8,
+                                               SheetCoordinates& out, SheetCursor& cursor);
+
 // The camera-frame point of pixel (u_q8, v_q8); `out` is written only when the status is Ok.
 [[nodiscard]] CompactLookupStatus lookup_point(const CompactSheetTable& table, std::int32_t u_q8, std::int32_t v_q8,
                                                features::Point3Q16& out);
