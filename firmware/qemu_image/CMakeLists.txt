@@ -35,3 +35,11 @@ slv_add_firmware_test(firmware_watchdog_m7 watchdog.sh)
 slv_add_firmware_test(firmware_camera_storage_m7 camera_storage.sh)
 slv_add_firmware_test(firmware_stream_m7 stream.sh)
 slv_add_firmware_test(firmware_commands_m7 commands.sh)
+
+# End to end: needs the host-release build's slv-sim and slv_e2e_device_stream (test-all.sh builds
+# every preset before it tests any); skipped (77) when they are not there.
+set(SLV_HOST_BUILD_DIR "${PROJECT_SOURCE_DIR}/build/host-release" CACHE PATH
+    "The host build whose tools the end-to-end firmware test runs (slv-sim, slv_e2e_device_stream)")
+add_test(NAME firmware_e2e_survey_m7 COMMAND bash ${fw_test}/e2e_survey.sh)
+set_tests_properties(firmware_e2e_survey_m7 PROPERTIES LABELS "m7;firmware" TIMEOUT 600 SKIP_RETURN_CODE 77
+                     ENVIRONMENT "${fw_env};SLV_HOST_BUILD_DIR=${SLV_HOST_BUILD_DIR}")

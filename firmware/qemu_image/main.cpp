@@ -10,7 +10,8 @@
 //       sink: feature and profile packets (and telemetry every n frames, 0: none) on UART0; the
 //       command link takes commands from UART0; telemetry as text on stderr. --stamp: the frames
 //       are a recording, frame k exposed at first_us + k x interval_us (not the device clock's time);
-//       --commands: n commands are handled (10 s at most) before the first frame
+//       --commands: n commands are handled (10 s at most) before the first frame; with it, sheet
+//       tables not in the table storage yet are awaited from the host's upload (e2e_survey.sh)
 //   uart-pattern <records>   sends records of an 8-digit number and 256 bytes ((b + k) mod 256)
 //   uart-echo <bytes>        sends back every byte received until <bytes> have been echoed
 //   time-base                checks the 64-bit microsecond clock against a second timer
@@ -349,10 +350,14 @@ int stream(int argc, const char** argv) {
     for (int f = 0; f < frames; ++f) stream_paths[f] = argv[i + 1 + f];
     storage.init(golden.tables[0], golden.tables[1]);
     const slv::stripe::SettingsCheck check = loop.configure(golden.settings);
-    if (!check.ok) {
+    // With commands first, tables not yet stored are awaited from the host's upload: the loop
+    // keeps the settings and stays unconfigured (its frames dropped, counted) until both arrive.
+    const bool awaiting_tables = commands_first > 0 && !check.ok && std::strcmp(check.field, "geometry") == 0;
+    if (!check.ok && !awaiting_tables) {
         Line().text("slv_firmware_qemu: ").text(argv[i]).text(": refused ").text(check.field).text(": ").text(check.reason).put();
         return 2;
     }
+    if (awaiting_tables) Line().text("stream: no sheet tables stored yet (").text(check.reason).text("): awaiting the upload").put();
     sink.target = &packet_sink;
     packet_sink.set(sink_settings);
     packet_sink.attach(&loop, &command_link.parser_counters());
