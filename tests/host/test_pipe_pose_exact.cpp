@@ -86,6 +86,9 @@ TEST_CASE("eq. 5 on the device's compact tables: within 0.05 mm and 0.01 deg of 
     double worst_y_depth = 0.0;
     double worst_z_depth = 0.0;
     double z_compared_min = 1e9;
+    double worst_rounding_mm = 0.0;
+    double off_table_nearest = 1e9;  // the nearest set depth with a point off the tables
+    double worst_rounding_deg = 0.0;
     double z_compared_max = 0.0;
     for (int attempt = 0; attempt < 6000 && sets < 3000; ++attempt) {
         // The set's depth, so that its points (+-40 mm) stay inside the envelope.
@@ -116,6 +119,7 @@ TEST_CASE("eq. 5 on the device's compact tables: within 0.05 mm and 0.01 deg of 
         // Near the far end of the depth range a point's cell reaches past the table's last node
         // row: the device has no eq. 5 there (pose absent), so there is nothing to compare.
         if (!on_table) {
+            off_table_nearest = std::min(off_table_nearest, z0);
             ++off_table;
             continue;
         }
@@ -127,6 +131,16 @@ TEST_CASE("eq. 5 on the device's compact tables: within 0.05 mm and 0.01 deg of 
                              std::abs(device.pose.y_mm_q16 / 65536.0 - exact.pose.y_mm),
                              std::abs(device.pose.z_mm_q16 / 65536.0 - exact.pose.z_mm),
                              std::abs(wrap_deg((device.pose.heading_rad_q16 / 65536.0 - exact.pose.heading_rad) * 180.0 / kPi))};
+        // The split: eq. 5's own fixed-point rounding (the same table points in double) against
+        // the table's interpolation (the rest).
+        std::array<Eigen::Vector3d, 4> table_points;
+        for (int k = 0; k < 4; ++k) table_points[static_cast<std::size_t>(k)] = Eigen::Vector3d(out[k]->x, out[k]->y, out[k]->z) / 65536.0;
+        const slv::features::ExactPoseResult from_table = slv::features::exact_pipe_pose(table_points);
+        worst_rounding_mm = std::max({worst_rounding_mm, std::abs(device.pose.x_mm_q16 / 65536.0 - from_table.pose.x_mm),
+                                      std::abs(device.pose.y_mm_q16 / 65536.0 - from_table.pose.y_mm),
+                                      std::abs(device.pose.z_mm_q16 / 65536.0 - from_table.pose.z_mm)});
+        worst_rounding_deg =
+            std::max(worst_rounding_deg, std::abs(wrap_deg((device.pose.heading_rad_q16 / 65536.0 - from_table.pose.heading_rad) * 180.0 / kPi)));
         if (d[3] > worst[3]) {
             worst_heading_depth = exact.pose.z_mm;
             const Eigen::Vector3d m1 = 0.5 * (exact.points[0] + exact.points[1]);
@@ -146,6 +160,9 @@ TEST_CASE("eq. 5 on the device's compact tables: within 0.05 mm and 0.01 deg of 
         "|dz| %.4f mm (at z %.0f), |dphi| %.5f deg (at z %.0f mm, midpoints %.1f mm apart)\n",
         sets, z_compared_min, z_compared_max, off_table, z_min, z_max, worst[0], worst[1], worst_y_depth, worst[2], worst_z_depth, worst[3],
         worst_heading_depth, worst_heading_separation);
+    std::printf("  sets off the tables: set depths from %.0f mm\n", off_table_nearest);
+    std::printf("  of which eq. 5's fixed-point rounding on the same table points: worst %.6f mm, %.5f deg\n", worst_rounding_mm,
+                worst_rounding_deg);
     CAPTURE(sets, off_table, worst[0], worst[1], worst[2], worst[3], worst_heading_depth, worst_heading_separation);
     CHECK(sets >= 2000);
     // The comparison spans the envelope: from its near end to within 150 mm of its far end.

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <vector>
 
 #include "slv/checksum/crc32.hpp"
@@ -214,6 +215,8 @@ TEST_CASE("stream decoder: time-sync replies map the device's exposures to the h
                 std::max(worst_after_warmup, std::abs(static_cast<double>(*fr.exposure_host_us) - host_at(fr.packet.exposure_start_us)));
         }
     }
+    std::printf("stream decoder: %zu exposures mapped after 10 s, worst error %.1f us, drift %.2f ppm\n", mapped, worst_after_warmup,
+                decoder.clock().estimate().device_drift_ppm);
     CAPTURE(worst_after_warmup, mapped, unmapped_after_warmup, accepted);
     CHECK(accepted == sync);
     CHECK(unmapped_after_warmup == 0);
