@@ -17,7 +17,9 @@
 #include "slv/protocol/feature_packet.hpp"
 #include "slv/protocol/profile_packet.hpp"
 #include "slv/protocol/telemetry_packet.hpp"
+#include "slv/protocol/command_types.hpp"
 #include "slv/protocol/commands.hpp"
+#include "slv/protocol/framing.hpp"
 #include "slv/recording/recording_writer.hpp"
 #include "slv/sim/navigation/dvl_protocol.hpp"
 #include "slv/sim/scene/scene_builder.hpp"
@@ -245,6 +247,41 @@ void packet_streams(const fs::path& root) {
     write_bytes(dir / "records.bin", records);
 }
 
+// The SDK stream decoder's input (fuzz_stream_decoder.cpp): a chunk-size byte, then the device's
+// bytes: replies to GetDeviceInfo and a time sync (host sequence 1, as the target notes it sent),
+// a feature packet, garbage and a false header between them.
+void decoder_streams(const fs::path& root) {
+    namespace p = slv::protocol;
+    const fs::path dir = folder(root, "stream_decoder");
+    std::vector<std::uint8_t> stream = {37};
+    std::vector<std::uint8_t> frame(p::kMaxFrameSize);
+    std::vector<std::uint8_t> payload(p::kMaxPayloadSize);
+    std::uint32_t sequence = 0;
+    const auto add = [&](std::uint8_t type, std::size_t size) {
+        const p::EncodeResult r = p::encode_frame(type, sequence++, std::span(payload).first(size), frame);
+        stream.insert(stream.end(), {0x13, 0xA5, 0x5A, 0x01, 0x02, 0x40, 0x00});  // garbage and a false header
+        stream.insert(stream.end(), frame.begin(), frame.begin() + static_cast<std::ptrdiff_t>(r.size));
+    };
+    p::Reply info;
+    info.command = p::CommandType::GetDeviceInfo;
+    info.device_info.serial_length = p::set_text(info.device_info.serial, p::kMaxSerialBytes, "SEED-1");
+    info.device_info.protocol_version = p::kProtocolVersion;
+    add(p::reply_type(info.command), p::encode_reply(info, payload));
+    p::Reply sync;
+    sync.command = p::CommandType::TimeSync;
+    sync.time_sync = {1, 5'000'000, 5'000'020};
+    add(p::reply_type(sync.command), p::encode_reply(sync, payload));
+    p::FeaturePacket feature;
+    feature.frame_sequence = 3;
+    feature.exposure_start_us = 5'011'111;
+    feature.frame_status = slv::stripe::FrameStatus::FeaturesFound;
+    feature.stripe_status = {slv::stripe::StripeStatus::PipeFound, slv::stripe::StripeStatus::PipeFound};
+    feature.boundary = {{300 * 256, 420 * 256}, {900 * 256, 424 * 256}, {310 * 256, 610 * 256}, {905 * 256, 612 * 256}};
+    feature.centroid = {604 * 256, 516 * 256};
+    add(static_cast<std::uint8_t>(p::PacketType::Feature), p::encode_feature_payload(feature, payload).size);
+    write_bytes(dir / "session.bin", stream);
+}
+
 // Command packets as the fuzz target reads them: type, u16 length, payload; a session that sets a
 // setting, uploads a small table in chunks and syncs time.
 void commands(const fs::path& root) {
@@ -321,6 +358,7 @@ int main(int argc, char** argv) {
         clouds(root);
         compact_tables(root);
         packet_streams(root);
+        decoder_streams(root);
         commands(root);
         scenes(root);
     } catch (const std::exception& e) {

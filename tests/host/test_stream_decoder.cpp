@@ -253,3 +253,16 @@ TEST_CASE("command writer: a table upload is begin, chunks in order and commit, 
     CHECK_THROWS_WITH(writer.table_upload(0, table, 513), Catch::Contains("chunk size"));
     CHECK_THROWS_WITH(writer.table_upload(0, std::span<const std::uint8_t>()), Catch::Contains("the table must be"));
 }
+
+TEST_CASE("stream decoder: unanswered time syncs are kept up to a bound, the oldest dropped", "[device]") {
+    device::StreamDecoder decoder;
+    constexpr auto kLast = static_cast<std::uint32_t>(device::StreamDecoder::kMaxPendingSyncs);
+    for (std::uint32_t k = 0; k <= kLast; ++k) decoder.time_sync_sent(k, 1000 + k);
+    decoder.feed(time_sync_reply(0, 10, 11, 0), 2000);  // dropped from the pending ones: unmatched
+    decoder.feed(time_sync_reply(kLast, 20, 21, 1), 2001);
+    const auto records = decoder.take();
+    REQUIRE(records.size() == 2);
+    CHECK_FALSE(std::get<device::ReplyRecord>(records[0]).sync.has_value());
+    CHECK(std::get<device::ReplyRecord>(records[1]).sync.has_value());
+    CHECK(decoder.counters().sync_unmatched == 1);
+}

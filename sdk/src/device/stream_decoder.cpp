@@ -7,7 +7,11 @@ namespace slv::device {
 StreamDecoder::StreamDecoder(clock::ClockMapperConfig clock_config)
     : parser_(std::make_unique<protocol::PacketParser>()), mapper_(clock_config) {}
 
-void StreamDecoder::time_sync_sent(std::uint32_t host_sequence, std::int64_t host_send_us) { pending_sync_[host_sequence] = host_send_us; }
+void StreamDecoder::time_sync_sent(std::uint32_t host_sequence, std::int64_t host_send_us) {
+    // Syncs whose replies were lost would pile up: only the latest kMaxPendingSyncs are kept.
+    if (pending_sync_.size() >= kMaxPendingSyncs) pending_sync_.erase(pending_sync_.begin());
+    pending_sync_[host_sequence] = host_send_us;
+}
 
 void StreamDecoder::feed(std::span<const std::uint8_t> bytes, std::int64_t host_receive_us) {
     counters_.bytes_in += bytes.size();

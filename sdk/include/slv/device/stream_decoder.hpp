@@ -70,10 +70,13 @@ struct PayloadRefusal {
 
 class StreamDecoder {
 public:
+    static constexpr std::size_t kMaxPendingSyncs = 64;
+
     explicit StreamDecoder(clock::ClockMapperConfig clock_config = {});
 
     // A time-sync command with `host_sequence` was sent at `host_send_us` (host clock): its reply
-    // becomes a clock exchange.
+    // becomes a clock exchange. Of the syncs not answered yet, the kMaxPendingSyncs with the
+    // highest host sequences are kept.
     void time_sync_sent(std::uint32_t host_sequence, std::int64_t host_send_us);
 
     // Bytes as they arrived, at `host_receive_us` (the host clock when the read returned).
