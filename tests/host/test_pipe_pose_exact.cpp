@@ -139,8 +139,8 @@ TEST_CASE("eq. 5 on the device's compact tables: within 0.05 mm and 0.01 deg of 
         worst_rounding_mm = std::max({worst_rounding_mm, std::abs(device.pose.x_mm_q16 / 65536.0 - from_table.pose.x_mm),
                                       std::abs(device.pose.y_mm_q16 / 65536.0 - from_table.pose.y_mm),
                                       std::abs(device.pose.z_mm_q16 / 65536.0 - from_table.pose.z_mm)});
-        worst_rounding_deg =
-            std::max(worst_rounding_deg, std::abs(wrap_deg((device.pose.heading_rad_q16 / 65536.0 - from_table.pose.heading_rad) * 180.0 / kPi)));
+        worst_rounding_deg = std::max(
+            worst_rounding_deg, std::abs(wrap_deg((device.pose.heading_rad_q16 / 65536.0 - from_table.pose.heading_rad) * 180.0 / kPi)));
         if (d[3] > worst[3]) {
             worst_heading_depth = exact.pose.z_mm;
             const Eigen::Vector3d m1 = 0.5 * (exact.points[0] + exact.points[1]);
