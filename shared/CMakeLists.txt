@@ -4,8 +4,7 @@ file(GLOB_RECURSE SLV_SHARED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 add_library(slv_shared STATIC ${SLV_SHARED_SOURCES})
 target_include_directories(slv_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(slv_shared PRIVATE slv_warnings slv_embedded_rules)
-# The host reads recordings of hundreds of MB: its CRC-32 runs a byte at a time through a
-# compile-time table; the device runs the same register step bit by bit (checksum/crc32.hpp).
-if(NOT SLV_DEVICE_BUILD)
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/checksum/crc32.cpp PROPERTIES COMPILE_DEFINITIONS SLV_CRC32_TABLE=1)
-endif()
+# CRC-32 a byte at a time through a compile-time table on every build (checksum/crc32.hpp): the
+# host reads recordings of hundreds of MB, the device frames every packet it sends (bit by bit,
+# the feature and profile packets cost the M7 about 60 instructions a byte).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/checksum/crc32.cpp PROPERTIES COMPILE_DEFINITIONS SLV_CRC32_TABLE=1)

@@ -181,9 +181,23 @@ StepResult FrameLoop::step() {
     board_.camera.release_frame();
     board_.link.service();
 
-    if (result.status == stripe::FrameStatus::NotConfigured || result.status == stripe::FrameStatus::FrameMismatch) {
+    if (result.status == stripe::FrameStatus::FrameMismatch) {
         feature_check_.mark_missing();
-        drop(result.status == stripe::FrameStatus::NotConfigured ? DropReason::NotConfigured : DropReason::FrameMismatch);
+        drop(DropReason::FrameMismatch);
+        return StepResult::Frame;
+    }
+    if (result.status == stripe::FrameStatus::NotConfigured) {
+        // Not extracted (no accepted settings and tables yet, e.g. before the host's upload at
+        // connect): the frame still goes out as a feature packet whose status says NotConfigured
+        // and whose 3D fields are absent, so the host sees every exposure. Dropped (as
+        // NotConfigured) only if the sink cannot take it.
+        feature_check_.mark_missing();
+        const FrameReport report{info, result, false, {}, false, {}, stage_us};
+        if (sink_.emit(report)) {
+            ++telemetry_.frames_emitted;
+        } else {
+            drop(DropReason::NotConfigured);
+        }
         return StepResult::Frame;
     }
     ++telemetry_.frames_extracted;

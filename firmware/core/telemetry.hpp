@@ -23,7 +23,7 @@ inline constexpr int kStageCount = 4;
 enum class DropReason : std::uint8_t {
     CameraError,    // the camera delivered a broken frame
     Missed,         // exposed while the loop was busy: the camera's sequence number jumped over it
-    NotConfigured,  // no accepted settings and tables: nothing extracted
+    NotConfigured,  // no accepted settings and tables: not extracted, and the sink could not take its NotConfigured feature packet
     FrameMismatch,  // the frame is not the configured image size
     SinkRefused,    // extracted, but the output could not take it (link full)
 };

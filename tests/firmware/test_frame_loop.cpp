@@ -30,8 +30,10 @@ public:
     std::vector<std::string> results;
     std::vector<bool> pose_present;
     std::vector<std::uint32_t> sequences;
+    std::vector<slv::stripe::FrameStatus> statuses;
     bool emit(const slv::firmware::FrameReport& report) override {
         if (refuse) return false;
+        statuses.push_back(report.result.status);
         results.push_back(test::golden::format_result(report.result, report.frame.width));
         pose_present.push_back(report.pose_present);
         sequences.push_back(report.frame.sequence);
@@ -85,7 +87,7 @@ TEST_CASE("loop settings: a refusal names the field and keeps the previous setti
     CHECK(rig.loop->settings().frame_period_us == good.frame_period_us);
 }
 
-TEST_CASE("without tables every frame is dropped as not configured, and the tables' state says why", "[firmware]") {
+TEST_CASE("without tables every frame goes out as not configured, 3D absent, and the tables' state says why", "[firmware]") {
     Rig rig;
     GoldenInput in = read_golden_input("straight_pipe_noisy");
     const stripe::SettingsCheck check = rig.loop->configure(in.settings);
@@ -97,9 +99,18 @@ TEST_CASE("without tables every frame is dropped as not configured, and the tabl
     rig.camera.frames = {ScriptedFrame{board::CameraStatus::Ready, 0, in.frame.view()}};
     run_to_end(rig);
     CHECK(t.frames_seen == 1);
+    CHECK(t.frames_extracted == 0);
+    CHECK(t.dropped[static_cast<int>(firmware::DropReason::NotConfigured)] == 0);
+    CHECK(t.frames_emitted == 1);
+    REQUIRE(rig.sink.results.size() == 1);
+    CHECK(rig.sink.statuses[0] == stripe::FrameStatus::NotConfigured);
+    CHECK_FALSE(rig.sink.pose_present[0]);
+    // A sink that cannot take it: then the frame is dropped, as not configured.
+    rig.sink.refuse = true;
+    rig.camera.frames.push_back(ScriptedFrame{board::CameraStatus::Ready, 1, in.frame.view()});
+    run_to_end(rig);
     CHECK(t.dropped[static_cast<int>(firmware::DropReason::NotConfigured)] == 1);
-    CHECK(t.frames_emitted == 0);
-    CHECK(rig.sink.results.empty());
+    CHECK(t.frames_seen == t.frames_emitted + firmware::total_dropped(t));
 }
 
 TEST_CASE("a damaged stored table is refused with its problem named", "[firmware]") {

@@ -226,8 +226,17 @@ int check_run(const fs::path& dir, const fs::path& uart_path, bool no_upload) {
         check(replies.size() == 1 && replies[0]->reply.command == protocol::CommandType::StartStreaming &&
                   replies[0]->reply.status == protocol::ReplyStatus::Ok,
               "without the upload: StartStreaming answered Ok");
-        check(features.empty() && profiles.empty(),
-              "without the upload: no feature or profile packet (" + std::to_string(features.size()) + " feature packets)");
+        // The frame is not extracted, but it goes out: a feature packet saying NotConfigured with
+        // the 3D fields absent (and its two empty profiles).
+        check(features.size() == 1 && features[0]->packet.frame_status == stripe::FrameStatus::NotConfigured &&
+                  !features[0]->packet.pose_present,
+              "without the upload: one feature packet, status NotConfigured, 3D fields absent (" +
+                  std::to_string(features.size()) + " feature packets)");
+        bool empty_profiles = profiles.size() <= 2;
+        for (const auto* p : profiles) {
+            for (const stripe::ColumnClass c : p->packet.column_class) empty_profiles = empty_profiles && c == stripe::ColumnClass::None;
+        }
+        check(empty_profiles, "without the upload: at most two profile packets, with no column (" + std::to_string(profiles.size()) + ")");
         return failures == 0 ? 0 : 1;
     }
 

@@ -6,7 +6,8 @@
 # carry, does three time syncs and starts streaming features and profiles; the frames' packets
 # come back on UART0 -> the SDK's StreamDecoder (slv_e2e_device_stream check): packets bit for bit
 # the host build's, features the SDK's, eq. 5 within 0.05 mm / 0.01 deg of the double eq. 5.
-# A second run without the upload: its frames are dropped unconfigured, no feature packet.
+# A second run without the upload: its frame is not extracted and goes out as a feature packet
+# saying NotConfigured, the 3D fields absent.
 # Needs the host-release build's slv-sim and slv_e2e_device_stream (SLV_HOST_BUILD_DIR); skipped
 # (77) without them.
 source "$(dirname "$0")/common.sh"
@@ -62,16 +63,16 @@ check "$frames frames emitted, none dropped" \
 "$host" check "$work" "$work/uart.bin"
 check "the SDK's decoder: every check of slv_e2e_device_stream" test $? -eq 0
 
-# Without the upload: no tables, the frames are dropped as not configured.
+# Without the upload: no tables, the frame is not extracted (NotConfigured) but still emitted.
 rm -f "$work/device_laser1.table" "$work/device_laser2.table"
 run_uart "$work/commands_no_upload.bin" "$work/uart_no_upload.bin" "$work/stderr_no_upload" stream --commands 1 --telemetry 0 \
   "${stamp[@]}" "$work/case.expected" "${paths[0]}"
 status=$?
 check "without the upload: the image exits 0" test "$status" -eq 0
 check "without the upload: it says it awaits the tables" grep -q "awaiting the upload" "$work/stderr_no_upload"
-check "without the upload: the frame dropped as not configured" \
-  grep -q "^telemetry dropped 2 1 (not configured" "$work/stderr_no_upload"
+check "without the upload: the frame emitted, not extracted" \
+  bash -c "grep -q '^telemetry frames_emitted 1$' '$work/stderr_no_upload' && grep -q '^telemetry frames_extracted 0$' '$work/stderr_no_upload'"
 "$host" check "$work" "$work/uart_no_upload.bin" --no-upload
-check "without the upload: the decoder sees StartStreaming's reply and no feature packet" test $? -eq 0
+check "without the upload: the decoder sees StartStreaming's reply and one NotConfigured feature packet" test $? -eq 0
 echo "wall time $((SECONDS - start)) s"
 exit $((failures > 0))

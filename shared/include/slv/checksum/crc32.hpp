@@ -4,10 +4,11 @@
 // device's sheet tables, the packet protocol's frames and the host's recordings all use it.
 //
 // Two ways to run the same register step, chosen at compile time (SLV_CRC32_TABLE): bit by bit,
-// no table (the device: it checks a few tables and small frames, so 1 KiB of table is not worth
-// its flash), or a byte at a time through a 256-entry table computed at compile time from that
-// same bit step (the host: recordings are hundreds of MB). Both are built everywhere and checked
-// against the same vectors on the host and the Cortex-M7 (tests/unit/test_crc32.cpp).
+// no table, or a byte at a time through a 256-entry table computed at compile time from that same
+// bit step. Every build uses the table (shared/CMakeLists.txt): the host's recordings are hundreds
+// of MB, and the device frames every packet it streams (bit by bit, some 60 instructions a byte on
+// the M7; the table costs 1 KiB of flash). Both are built everywhere and checked against the same
+// vectors on the host and the Cortex-M7 (tests/unit/test_crc32.cpp).
 #include <cstdint>
 #include <span>
 
