@@ -33,6 +33,8 @@ if(SLV_DEVICE_BUILD)
 else()
   add_subdirectory(sdk)
   add_subdirectory(host-tools)
+  # cmake --install: the SDK as a package (find_package(slv), slv::sdk).
+  include(SlvPackage)
 endif()
 if(SLV_BUILD_TESTS)
   add_subdirectory(tests)

@@ -2,8 +2,12 @@
 # fixed-point helpers. Fixed point only, no heap, no exceptions, no RTTI.
 file(GLOB_RECURSE SLV_SHARED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(slv_shared STATIC ${SLV_SHARED_SOURCES})
-target_include_directories(slv_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(slv_shared PRIVATE slv_warnings slv_embedded_rules)
+add_library(slv::shared ALIAS slv_shared)
+# Installed as slv::shared (cmake/SlvPackage.cmake); the installed copy's include path is set there.
+set_target_properties(slv_shared PROPERTIES EXPORT_NAME shared)
+target_include_directories(slv_shared PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+# Build-only: a static library's private links are exported, and these are compile flags alone.
+target_link_libraries(slv_shared PRIVATE $<BUILD_INTERFACE:slv_warnings> $<BUILD_INTERFACE:slv_embedded_rules>)
 # The host reads recordings of hundreds of MB: its CRC-32 runs a byte at a time through a
 # compile-time table; the device runs the same register step bit by bit (checksum/crc32.hpp).
 if(NOT SLV_DEVICE_BUILD)
