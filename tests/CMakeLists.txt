@@ -58,6 +58,9 @@ if(NOT SLV_DEVICE_BUILD)
   # The command-line tools run with bad options and files (tests/cli/).
   add_subdirectory(cli)
 
+  # The SDK installed and used by examples/ through find_package(slv) (tests/package/).
+  add_subdirectory(package)
+
   # Writes tests/golden/ (run by hand when the extraction's output is meant to change).
   add_executable(slv_make_golden_vectors tools/make_golden_vectors.cpp)
   target_link_libraries(slv_make_golden_vectors PRIVATE slv_test_support slv_sdk slv_shared)
