@@ -77,7 +77,7 @@ foreach(file IN LISTS config_files)
   endforeach()
 endforeach()
 
-# 2. The version file: SameMajorVersion refuses 1.0.
+# 2. The version file: SameMajorVersion refuses 1.0 ...
 file(WRITE ${work}/version-probe/CMakeLists.txt
      "cmake_minimum_required(VERSION 3.25)\nproject(probe LANGUAGES NONE)\nfind_package(slv 1.0 REQUIRED)\n")
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${work}/version-probe -B ${work}/version-probe/build -DCMAKE_PREFIX_PATH=${prefix}
@@ -85,6 +85,13 @@ execute_process(COMMAND ${CMAKE_COMMAND} -S ${work}/version-probe -B ${work}/ver
 if(status EQUAL 0 OR NOT out MATCHES "version: 0\\.")
   fail("find_package(slv 1.0) should fail naming the installed 0.x version (exit ${status}):\n${out}")
 endif()
+# ... and takes 0.0 (an older minor of the same major). Neither ExactVersion nor SameMinorVersion
+# would; AnyNewerVersion differs from SameMajorVersion only for a request of an older major, which
+# 0.x cannot make.
+file(WRITE ${work}/version-probe-0.0/CMakeLists.txt
+     "cmake_minimum_required(VERSION 3.25)\nproject(probe LANGUAGES NONE)\nfind_package(slv 0.0 REQUIRED CONFIG)\n"
+     "if(NOT TARGET slv::sdk)\n  message(FATAL_ERROR \"no slv::sdk\")\nendif()\n")
+run(version_probe ${CMAKE_COMMAND} -S ${work}/version-probe-0.0 -B ${work}/version-probe-0.0/build -DCMAKE_PREFIX_PATH=${prefix})
 
 # 3. examples/ against the prefix alone (no package registry, no environment).
 string(TOUPPER "${SLV_BUILD_TYPE}" config)
@@ -107,7 +114,9 @@ if(NOT examples_slv_DIR STREQUAL expected_dir)
   fail("examples/ found slv in '${examples_slv_DIR}', not in the test's prefix (${expected_dir})")
 endif()
 run(build ${CMAKE_COMMAND} --build ${work}/build --parallel 1)
-# The examples' compile and link lines use the prefix's headers and libraries, never the tree's.
+# The examples' compile and link lines use the prefix's headers and libraries, never the tree's:
+# no path in them (normalised, so that examples/../sdk counts) leads into the source tree outside
+# examples/, or into the build tree outside this test's work directory.
 file(GLOB_RECURSE build_files ${work}/build/build.ninja ${work}/build/compile_commands.json ${work}/build/link.txt
      ${work}/build/flags.make)
 if(NOT build_files)
@@ -115,10 +124,15 @@ if(NOT build_files)
 endif()
 foreach(file IN LISTS build_files)
   file(READ ${file} text)
-  foreach(path ${SLV_SOURCE_DIR}/sdk/ ${SLV_SOURCE_DIR}/shared/ ${SLV_BUILD_DIR}/sdk/ ${SLV_BUILD_DIR}/shared/)
-    string(FIND "${text}" "${path}" at)
-    if(NOT at EQUAL -1)
-      fail("${file} uses ${path}: examples/ was built against the build tree, not the installed package")
+  string(REGEX MATCHALL "/[^ \"';:$]+" paths "${text}")
+  foreach(path IN LISTS paths)
+    cmake_path(IS_PREFIX SLV_SOURCE_DIR "${path}" NORMALIZE in_source)
+    cmake_path(IS_PREFIX SLV_BUILD_DIR "${path}" NORMALIZE in_build)
+    cmake_path(IS_PREFIX work "${path}" NORMALIZE in_work)
+    set(examples_dir ${SLV_SOURCE_DIR}/examples)
+    cmake_path(IS_PREFIX examples_dir "${path}" NORMALIZE in_examples)
+    if((in_source AND NOT in_examples AND NOT in_work) OR (in_build AND NOT in_work))
+      fail("${file} uses ${path}: examples/ must be built against the installed package alone")
     endif()
   endforeach()
 endforeach()
