@@ -9,8 +9,9 @@
 // (navigation::pose_from_recording, PoseEstimator::Fused), which is what a real survey has. A
 // simulated recording's ground-truth sidecar (.slvgt) is not used. The cloud is therefore in the
 // DVL's local frame (level, z down, x = the heading at the DVL's last reset, origin where it was
-// reset), in metres. Frames outside the fused track (before the filter has its first DVL velocity,
-// across a gap) have no pose and give no points: the SDK never guesses a pose.
+// reset), in metres. Frames outside the fused track (before the DVL's first dead-reckoning report,
+// which starts it; after its last IMU sample; across a gap) have no pose and give no points: the
+// SDK never guesses a pose.
 //
 // Today the SDK reads recordings; live sources (USB, serial, TCP) are later work (issue 11).
 #include <cstdio>
