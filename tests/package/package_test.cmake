@@ -4,7 +4,7 @@
 cmake_minimum_required(VERSION 3.25)
 
 function(fail)
-  message(FATAL_ERROR "package test: " ${ARGN})
+  message(FATAL_ERROR "package test: ${ARGN}")
 endfunction()
 
 # run(NAME COMMAND...): the command's output (stdout and stderr merged) in NAME_output; fails
