@@ -3,6 +3,7 @@
 # as slv::sdk (cmake/SlvPackage.cmake); its sources are listed by name.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
 add_library(slv_sdk STATIC
   src/calibration/calibration_file.cpp
   src/calibration/extraction_settings.cpp
@@ -48,8 +49,10 @@ add_library(slv_sdk STATIC
 add_library(slv::sdk ALIAS slv_sdk)
 set_target_properties(slv_sdk PROPERTIES EXPORT_NAME sdk)
 target_include_directories(slv_sdk PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-# Public: the installed headers include Eigen's and nlohmann's. slv_warnings is build-only.
+# Public: the installed headers include Eigen's and nlohmann's. Threads: the DVL TCP client's link
+# thread (nothing to link with glibc 2.34 and later, a static library's link dependency before).
+# slv_warnings is build-only.
 target_link_libraries(slv_sdk PUBLIC slv_shared Eigen3::Eigen nlohmann_json::nlohmann_json
-                              PRIVATE $<BUILD_INTERFACE:slv_warnings>)
+                              PRIVATE Threads::Threads $<BUILD_INTERFACE:slv_warnings>)
 # Recordings name the software that wrote them.
 target_compile_definitions(slv_sdk PRIVATE SLV_VERSION="${PROJECT_VERSION}")

@@ -87,9 +87,9 @@ if(status EQUAL 0 OR NOT out MATCHES "version: 0\\.")
 endif()
 # ... and takes 0.0 (an older minor of the same major). Neither ExactVersion nor SameMinorVersion
 # would; AnyNewerVersion differs from SameMajorVersion only for a request of an older major, which
-# 0.x cannot make.
+# 0.x cannot make. (CXX: the config's find_dependency(Threads) needs a language, as any user has.)
 file(WRITE ${work}/version-probe-0.0/CMakeLists.txt
-     "cmake_minimum_required(VERSION 3.25)\nproject(probe LANGUAGES NONE)\nfind_package(slv 0.0 REQUIRED CONFIG)\n"
+     "cmake_minimum_required(VERSION 3.25)\nproject(probe LANGUAGES CXX)\nfind_package(slv 0.0 REQUIRED CONFIG)\n"
      "if(NOT TARGET slv::sdk)\n  message(FATAL_ERROR \"no slv::sdk\")\nendif()\n")
 run(version_probe ${CMAKE_COMMAND} -S ${work}/version-probe-0.0 -B ${work}/version-probe-0.0/build -DCMAKE_PREFIX_PATH=${prefix})
 
