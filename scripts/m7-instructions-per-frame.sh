@@ -12,8 +12,8 @@ modes=("$@")
 count() { bash "$root/scripts/count-instructions.sh" "$elf" "$@" | sed -n 's/^instructions: //p'; }
 printf "%-48s %-10s %12s\n" case mode instructions/frame
 for case in reference_pb_straight_pipe_parallel_noisy reference_a_flat_seabed_450_noisy reference_d_plate_700_noisy \
-            straight_pipe_noisy yawed_pipe_rolled no_pipe_snow converging_seabed_open_noisy converging_cross_section_noisy \
-            converging_pipes_cross_noisy; do
+            straight_pipe_noisy yawed_pipe_rolled pipe_at_left_edge one_stripe saturated_converging_small no_pipe_snow \
+            converging_seabed_open_noisy converging_cross_section_noisy converging_pipes_cross_noisy; do
   for mode in "${modes[@]}"; do
     one=$(count "$root/tests/golden/$case.expected" 1 "$mode")
     three=$(count "$root/tests/golden/$case.expected" 3 "$mode")

@@ -27,15 +27,26 @@ int column_peaks(const image::ImageView& image, int u, int lo, int hi, const Cro
     hi = hi > s.band.bottom - 1 ? s.band.bottom - 1 : hi;
     if (hi - lo + 3 > kMaxWindow) hi = lo + kMaxWindow - 3;
     if (lo > hi) return 0;
-    const std::uint8_t* const column = image.pixels + u;
-    const auto at = [&](int v) -> std::int32_t { return column[static_cast<std::uint32_t>(v) * image.stride]; };
+    // The column read once, by pointer (down a column every read was a multiply, and each pixel
+    // was read four times): e[0 .. n + 1] are rows first - 1 .. last + 1, where a row outside the
+    // band repeats its neighbour inside (the 3-row sum's edge rule); darkest over first .. last.
+    const int first = lo - 1, last = hi + 1;  // the rows of sum3, inside the band
+    const int n = last - first + 1;
+    std::uint8_t e[kMaxWindow + 2];
+    const std::uint8_t* column = image.pixels + static_cast<std::uint32_t>(first) * image.stride + u;
     std::int32_t darkest = 255;
-    for (int v = lo - 1; v <= hi + 1; ++v) darkest = at(v) < darkest ? at(v) : darkest;
+    for (int i = 1; i <= n; ++i, column += image.stride) {
+        e[i] = *column;
+        darkest = e[i] < darkest ? e[i] : darkest;
+    }
+    e[0] = first > s.band.top ? image.row(static_cast<std::uint16_t>(first - 1))[u] : e[1];
+    e[n + 1] = last < s.band.bottom ? image.row(static_cast<std::uint16_t>(last + 1))[u] : e[n];
     std::int32_t sum3[kMaxWindow];  // rows lo - 1 .. hi + 1; each <= 765
-    const int n = hi - lo + 3;
-    for (int i = 0; i < n; ++i) {
-        const int v = lo - 1 + i;
-        sum3[i] = at(v) + (v > s.band.top ? at(v - 1) : at(v)) + (v < s.band.bottom ? at(v + 1) : at(v));
+    std::int32_t window = std::int32_t{e[0]} + e[1] + e[2];
+    for (int i = 0;; ++i) {
+        sum3[i] = window;
+        if (i + 1 == n) break;
+        window += std::int32_t{e[i + 3]} - e[i];
     }
     int found = 0;
     for (int i = 1; i + 1 < n; ++i) {
