@@ -347,10 +347,8 @@ TEST_CASE("compact tables: after a refused reload the extractor gives no 3D and 
 TEST_CASE("compact tables: lookups through a cursor equal plain lookups bit for bit", "[triangulation]") {
     auto table = std::make_unique<triangulation::CompactSheetTable>();
     for (const char* stem : {"triangulation_laser1", "triangulation_laser2"}) {
-        std::vector<std::uint8_t> bytes;
-        REQUIRE(read_bytes(std::string(SLV_GOLDEN_DIR) + "/" + stem + ".table", bytes));
-        REQUIRE(triangulation::load_table(bytes.data(), static_cast<unsigned>(bytes.size()), *table) ==
-                triangulation::CompactTableProblem::None);
+        const std::vector<std::uint8_t> bytes = golden_table(stem);
+        REQUIRE(triangulation::load_table(bytes.data(), static_cast<unsigned>(bytes.size()), *table) == CompactTableProblem::None);
         const std::int32_t width_q8 = std::int32_t{table->image_width} << 8, height_q8 = std::int32_t{table->image_height} << 8;
         // Stripe-like walks along u: v drifts and jumps (cell rows change, some points fall outside
         // the table or in holes), u steps by 1 px and sometimes lands on node columns exactly.
