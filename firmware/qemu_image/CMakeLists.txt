@@ -35,6 +35,7 @@ slv_add_firmware_test(firmware_watchdog_m7 watchdog.sh)
 slv_add_firmware_test(firmware_camera_storage_m7 camera_storage.sh)
 slv_add_firmware_test(firmware_stream_m7 stream.sh)
 slv_add_firmware_test(firmware_commands_m7 commands.sh)
+slv_add_firmware_test(firmware_commands_streaming_m7 commands_streaming.sh)
 
 # End to end: needs the host-release build's slv-sim and slv_e2e_device_stream (test-all.sh builds
 # every preset before it tests any); skipped (77) when they are not there.
