@@ -1,6 +1,9 @@
 // Run-length 8-connected components, the area filter and the hysteresis seed.
 #include <catch2/catch.hpp>
 
+#include <cstdint>
+#include <vector>
+
 #include "frame_painter.hpp"
 #include "slv/stripe/run_components.hpp"
 
@@ -112,4 +115,51 @@ TEST_CASE("a region with more runs than the table is refused, not truncated", "[
     REQUIRE(c.run_count() == 640 * 12);
     // The same columns in every row touch vertically: one component per column.
     REQUIRE(c.components() == 640);
+}
+
+TEST_CASE("runs are found wherever they start and end, for any width and row alignment", "[stripe][components]") {
+    // The run search skips background 32 pixels at a time from a 32-pixel boundary on the M7, 16 on
+    // x86 (run_components.cpp): runs at every offset against those blocks, rows at every alignment,
+    // widths that end inside a block, checked against a plain scan.
+    std::vector<std::uint8_t> buffer(4 + 4 * 1283);
+    std::uint32_t state = 2024U;
+    const auto next = [&state] { return state = state * 1664525U + 1013904223U; };
+    int runs_checked = 0, mismatches = 0;
+    for (const std::uint16_t width : {std::uint16_t{16}, std::uint16_t{33}, std::uint16_t{95}, std::uint16_t{640},
+                                      std::uint16_t{1001}, std::uint16_t{1280}}) {
+        for (std::uint32_t offset = 0; offset < 4; ++offset) {
+            const std::uint32_t stride = width + (offset == 3 ? 3U : 0U);  // odd strides misalign later rows too
+            const slv::image::ImageView view{buffer.data() + offset, width, 4, stride};
+            for (int trial = 0; trial < 20; ++trial) {
+                for (std::uint32_t k = 0; k < 4 * stride; ++k) {
+                    const std::uint32_t r = next() >> 24;
+                    // Mostly background at or just under the threshold (40), some single bright
+                    // pixels and runs of a few.
+                    buffer[offset + k] = static_cast<std::uint8_t>(r < 8 ? 200 : (r < 12 ? 41 : (r & 1U ? 40 : 10)));
+                }
+                RunComponents c;
+                REQUIRE(c.label(view, RowRange{0, 3}, RunThresholds{40, 40}));
+                std::uint16_t i = 0;
+                for (std::uint16_t v = 0; v < 4; ++v) {
+                    const std::uint8_t* row = view.row(v);
+                    for (std::uint16_t u = 0; u < width;) {
+                        if (row[u] <= 40) {
+                            ++u;
+                            continue;
+                        }
+                        const std::uint16_t first = u;
+                        while (u < width && row[u] > 40) ++u;
+                        const bool same = i < c.run_count() && c.run(i).row == v && c.run(i).first == first && c.run(i).last == u - 1;
+                        mismatches += same ? 0 : 1;
+                        ++i;
+                        ++runs_checked;
+                    }
+                }
+                mismatches += i == c.run_count() ? 0 : 1;
+            }
+        }
+    }
+    CAPTURE(runs_checked);
+    CHECK(runs_checked > 10000);
+    CHECK(mismatches == 0);
 }

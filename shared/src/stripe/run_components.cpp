@@ -14,7 +14,7 @@ namespace slv::stripe {
 namespace {
 
 // First column >= u whose pixel is > threshold (or width). Most of a stripe region is background:
-// skipping four pixels per test is what keeps the run search cheap.
+// skipping many pixels per test (32 on the M7, 16 on x86) is what keeps the run search cheap.
 std::uint16_t next_above(const std::uint8_t* row, std::uint16_t u, std::uint16_t width, std::uint8_t threshold) {
 #if defined(__ARM_FEATURE_SIMD32)
     const std::uint32_t limit = 0x01010101U * threshold;
