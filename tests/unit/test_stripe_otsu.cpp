@@ -1,6 +1,9 @@
 // Otsu's threshold in exact integer arithmetic.
 #include <catch2/catch.hpp>
 
+#include <cstdint>
+#include <vector>
+
 #include "slv/stripe/otsu.hpp"
 
 using namespace slv::stripe;
@@ -141,4 +144,30 @@ TEST_CASE("hysteresis: the seed threshold is Otsu's, capped at two contrasts abo
     t = hysteresis_thresholds(otsu, 128, 255);
     CHECK(t.low == 253);
     CHECK(t.high == 255);
+}
+
+TEST_CASE("the histogram's column sampling counts exactly every step-th pixel, at any row alignment", "[stripe][otsu]") {
+    // On the M7 the sampled histogram reads 16-pixel LDM blocks from aligned rows; elsewhere and on
+    // unaligned rows it reads bytes: every way must count the same pixels as a plain loop.
+    std::vector<std::uint8_t> buffer(4 + 6 * 1283);
+    for (std::size_t k = 0; k < buffer.size(); ++k) buffer[k] = static_cast<std::uint8_t>((k * 2654435761U) >> 13);
+    for (const std::uint16_t width : {std::uint16_t{17}, std::uint16_t{64}, std::uint16_t{1001}, std::uint16_t{1280}}) {
+        for (std::uint32_t offset = 0; offset < 4; ++offset) {
+            const std::uint32_t stride = width + (offset == 3 ? 3U : 0U);
+            const slv::image::ImageView view{buffer.data() + offset, width, 6, stride};
+            for (const std::uint8_t column_step : {std::uint8_t{1}, std::uint8_t{2}, std::uint8_t{4}}) {
+                for (const std::uint8_t row_step : {std::uint8_t{1}, std::uint8_t{3}}) {
+                    Histogram got{};
+                    histogram_of_rows(view, RowRange{1, 5}, got, row_step, false, column_step);
+                    Histogram want{};
+                    for (std::uint32_t v = 1; v <= 5; v += row_step) {
+                        for (std::uint32_t u = 0; u < width; u += column_step) ++want[view.row(static_cast<std::uint16_t>(v))[u]];
+                    }
+                    INFO("width " << width << " offset " << offset << " column step " << int{column_step} << " row step "
+                                  << int{row_step});
+                    CHECK(got == want);
+                }
+            }
+        }
+    }
 }
