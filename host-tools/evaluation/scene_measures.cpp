@@ -258,7 +258,14 @@ json measure_pipeline(const json& o, const std::vector<Eigen::Vector3d>& points)
             leg_points.push_back(p);
             along.push_back(s);
         }
-        const auto whole = fit_cylinder(leg_points, 0.5 * r, 1.5 * r, 1.0);
+        // RANSAC's model, then least squares over the points near it, widening as it settles: the
+        // RANSAC model alone depends on which samples it drew (a centre moved by a fraction of a
+        // pixel in some frames once made it 2 deg off the axis and every station wrong).
+        auto whole = fit_cylinder(leg_points, 0.5 * r, 1.5 * r, 1.0);
+        for (const double band_mm : {0.5 * r, 0.25 * r, 2.0}) {
+            if (!whole) break;
+            if (const auto refined = refine_cylinder(leg_points, *whole, band_mm)) whole = refined;
+        }
         // Stations every 100 mm, 100 mm long: each a least-squares cylinder started from the
         // leg's fitted one (not the truth).
         // Stations every 100 mm, 100 mm long.

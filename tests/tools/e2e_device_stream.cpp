@@ -234,7 +234,7 @@ int check_run(const fs::path& dir, const fs::path& uart_path, bool no_upload) {
                   std::to_string(features.size()) + " feature packets)");
         bool empty_profiles = profiles.size() <= 2;
         for (const auto* p : profiles) {
-            for (const stripe::ColumnClass c : p->packet.column_class) empty_profiles = empty_profiles && c == stripe::ColumnClass::None;
+            for (const stripe::ColumnClass column : p->packet.column_class) empty_profiles = empty_profiles && column == stripe::ColumnClass::None;
         }
         check(empty_profiles, "without the upload: at most two profile packets, with no column (" + std::to_string(profiles.size()) + ")");
         return failures == 0 ? 0 : 1;
