@@ -345,6 +345,43 @@ TEST_CASE("height_q4: a point's height above the seabed line, to 1/16 mm over th
     CHECK(height_q4(1000, -1) == 0);
 }
 
+TEST_CASE("HeightOverLine gives height_q4(w, line.at(s)) bit for bit, narrow and wide slopes alike", "[stripe][pipe]") {
+    // Every s' = s_q30 >> 14 and w' = w_q36 >> 12 the pipe search can hold, lines through them with
+    // slopes inside and outside 32 bits, and lines whose w_line leaves 32 bits.
+    std::uint64_t state = 0x9E3779B97F4A7C15ull;
+    const auto next = [&state] {  // splitmix64
+        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return z ^ (z >> 31);
+    };
+    const auto in = [&](std::int64_t lo, std::int64_t hi) {
+        return static_cast<std::int64_t>(lo + static_cast<std::int64_t>(next() % static_cast<std::uint64_t>(hi - lo + 1)));
+    };
+    int narrow = 0, wide = 0, differ = 0;
+    for (int line_index = 0; line_index < 400; ++line_index) {
+        SeabedLine line;
+        line.found = true;
+        line.s0 = static_cast<std::int32_t>(in(-(1 << 17), (1 << 17) - 1));
+        line.w0 = static_cast<std::int32_t>(in(-(1 << 10), 1 << 20));
+        const int kind = line_index % 4;
+        line.slope_q16 = kind == 0   ? in(-(1 << 20), 1 << 20)                                    // a seabed's
+                         : kind == 1 ? in(-(std::int64_t{1} << 31), (std::int64_t{1} << 31) - 1)  // the narrow limits
+                         : kind == 2 ? in(std::int64_t{1} << 31, std::int64_t{1} << 40)           // wide
+                                     : -in(std::int64_t{1} << 31, std::int64_t{1} << 40);
+        (line.slope_q16 >= -(std::int64_t{1} << 31) && line.slope_q16 < (std::int64_t{1} << 31) ? narrow : wide) += 1;
+        const HeightOverLine height_over(line);
+        for (int k = 0; k < 200; ++k) {
+            const auto s = static_cast<std::int32_t>(in(-(1 << 17), (1 << 17) - 1));
+            const auto w = static_cast<std::int32_t>(in(-16, 1 << 19));
+            if (height_over(s, w) != height_q4(w, line.at(s))) ++differ;
+        }
+    }
+    CHECK(narrow >= 100);
+    CHECK(wide >= 100);
+    CHECK(differ == 0);
+}
+
 TEST_CASE("where the seabed's laser is open, a seabed stripe that fits no line still lets the pipe stand out",
           "[stripe][pipe]") {
     // Seabed pieces that on this sheet slope towards the pipe on both sides (another laser's seabed

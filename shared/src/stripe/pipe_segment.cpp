@@ -308,44 +308,46 @@ bool lies_in_rows(const PipeSearch& search, const ColumnCentres& centres, const 
 // the one a buried pipe's crown pulled up).
 bool flat(const StripePiece& piece) { return piece.piece_class != PieceClass::Raised; }
 
-// Heights (Q4 mm) of the on-sheet columns of flat pieces above a line; 0 elsewhere.
-void column_heights(const PipeSearch& search, const SeabedLine& line, std::int32_t* height) {
-    for (std::uint8_t i = 0; i < search.piece_count; ++i) {
-        const StripePiece& piece = search.pieces[i];
-        const bool seabed = flat(piece);
-        for (std::uint16_t u = piece.first; u <= piece.last; ++u) {
-            height[u] = seabed && search.on_sheet[u] ? height_q4(search.w[u], line.at(search.s[u])) : 0;
-        }
-    }
-}
-
-// The widest run of columns at least min_pipe_height_mm above the line inside one flat piece (gaps
-// up to max_column_gap columns bridged). Returns its width (0: none).
-std::uint16_t widest_raised_run(const PipeSearch& search, const std::int32_t* height, const PieceSettings& settings,
-                                PipeSegment& run) {
+// The widest run of columns at least min_pipe_height_mm above a line inside one flat piece (gaps up
+// to max_column_gap columns bridged), and on the way the heights (Q4 mm) of the on-sheet columns of
+// the flat pieces above it (0 in the other pieces' columns), which the flank walks read after it.
+// One pass: the buried-pipe search takes up to three of them a laser, 1280 columns each; as two
+// passes (heights, then runs) they cost 0.5 M M7 instructions on a pipe at the image border.
+// Returns the run's width (0: none).
+std::uint16_t heights_and_widest_run(const PipeSearch& search, const SeabedLine& line, const PieceSettings& settings,
+                                     std::int32_t* height, PipeSegment& run) {
+    const HeightOverLine height_over(line);
     const std::int32_t raised = 16 * std::int32_t{settings.min_pipe_height_mm};
+    const int gap = settings.max_column_gap;
     std::uint16_t best = 0;
     for (std::uint8_t i = 0; i < search.piece_count; ++i) {
         const StripePiece& piece = search.pieces[i];
-        if (!flat(piece)) continue;
+        if (!flat(piece)) {
+            for (std::uint16_t u = piece.first; u <= piece.last; ++u) height[u] = 0;
+            continue;
+        }
         int first = -1, last = -1;
-        for (int u = piece.first; u <= piece.last + settings.max_column_gap + 1; ++u) {
-            const bool up = u <= piece.last && search.on_sheet[static_cast<std::size_t>(u)] &&
-                            height[static_cast<std::size_t>(u)] >= raised;
-            if (up) {
+        const auto close_run = [&] {
+            const auto width = static_cast<std::uint16_t>(last - first + 1);
+            if (width > best) {
+                best = width;
+                run = PipeSegment{static_cast<std::uint16_t>(first), static_cast<std::uint16_t>(last)};
+            }
+            first = -1;
+        };
+        for (int u = piece.first; u <= piece.last; ++u) {
+            const auto cu = static_cast<std::size_t>(u);
+            const bool on = search.on_sheet[cu];
+            const std::int32_t h = on ? height_over(search.s[cu], search.w[cu]) : 0;
+            height[cu] = h;
+            if (on && h >= raised) {
                 if (first < 0) first = u;
                 last = u;
-                continue;
-            }
-            if (first >= 0 && (u - last > settings.max_column_gap || u > piece.last)) {
-                const auto width = static_cast<std::uint16_t>(last - first + 1);
-                if (width > best) {
-                    best = width;
-                    run = PipeSegment{static_cast<std::uint16_t>(first), static_cast<std::uint16_t>(last)};
-                }
-                first = -1;
+            } else if (first >= 0 && u - last > gap) {
+                close_run();
             }
         }
+        if (first >= 0) close_run();  // the piece ends the run
     }
     return best;
 }
@@ -513,8 +515,7 @@ bool find_buried_segment(PipeSearch& search, const SeabedLine* own, const PieceS
     if (!look.raised_run) return false;
     std::int32_t* const height = search.height.data();
     PipeSegment run{};
-    column_heights(search, line, height);
-    if (widest_raised_run(search, height, settings, run) < settings.min_pipe_columns) return false;
+    if (heights_and_widest_run(search, line, settings, height, run) < settings.min_pipe_columns) return false;
     // The line was fitted with the bump in it: refit it to the flat pieces' columns beside the
     // bump, out to where the flanks come down to the line, twice (the first refit still leans on
     // the flanks' foot).
@@ -532,8 +533,7 @@ bool find_buried_segment(PipeSearch& search, const SeabedLine* own, const PieceS
         }
         if (sums.n < 2 * std::int64_t{settings.min_pipe_columns}) return false;  // too little seabed beside it to trust a line
         line = line_of(sums);
-        column_heights(search, line, height);
-        if (widest_raised_run(search, height, settings, run) < settings.min_pipe_columns) return false;
+        if (heights_and_widest_run(search, line, settings, height, run) < settings.min_pipe_columns) return false;
     }
     // The seabed shows on both sides of a buried pipe (a bump at the image border is not seen
     // whole anyway), and nothing flat lies behind it (the main search's rule).

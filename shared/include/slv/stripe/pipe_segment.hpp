@@ -101,6 +101,39 @@ inline constexpr int kSheetShiftW = 12;
     return static_cast<std::int32_t>(dw * 4096) / den;
 }
 
+// height_q4(w, line.at(s)) bit for bit, for many columns over one line: the line's terms stay in
+// registers, and where the slope fits 32 bits the products are 32 x 32 -> 64 bits (one SMULL on
+// the M7) instead of 64 x 64. Exact because s' = s_q30 >> 14 and s0 (a mean of s' values) lie in
+// [-2^17, 2^17), so s - s0 fits 32 bits; w_line is taken narrow only where it is below 2^31.
+class HeightOverLine {
+public:
+    explicit HeightOverLine(const SeabedLine& line)
+        : s0_(line.s0), w0_(line.w0), slope_(line.slope_q16),
+          narrow_(line.slope_q16 >= -(std::int64_t{1} << 31) && line.slope_q16 < (std::int64_t{1} << 31)) {}
+
+    [[nodiscard]] std::int32_t operator()(std::int32_t s, std::int32_t w) const {
+        if (!narrow_) return height_q4(w, w0_ + ((std::int64_t{s} - s0_) * slope_) / 65536);
+        const std::int64_t product = std::int64_t{s - s0_} * static_cast<std::int32_t>(slope_);  // < 2^49
+        const std::int64_t w_line = w0_ + product / 65536;
+        if (w <= 0 || w_line <= 0) return 0;
+        if (w_line >= (std::int64_t{1} << 31)) return height_q4(w, w_line);
+        const auto wl = static_cast<std::uint32_t>(w_line);
+        constexpr std::int32_t kMaxDw = std::int32_t{1} << 18;
+        // w, w_line in (0, 2^31): w - w_line fits 32 bits.
+        std::int32_t dw = w - static_cast<std::int32_t>(wl);
+        dw = dw > kMaxDw ? kMaxDw : (dw < -kMaxDw ? -kMaxDw : dw);
+        const auto den = static_cast<std::int32_t>((std::uint64_t{static_cast<std::uint32_t>(w)} * wl) >> 16);
+        if (den <= 0) return 0;
+        return (dw * 4096) / den;
+    }
+
+private:
+    std::int32_t s0_;
+    std::int64_t w0_;
+    std::int64_t slope_;
+    bool narrow_;
+};
+
 struct PipeSearch {
     StripeStatus status = StripeStatus::NotFound;
     PipeSegment segment{};
