@@ -314,8 +314,8 @@ bool flat(const StripePiece& piece) { return piece.piece_class != PieceClass::Ra
 // One pass: the buried-pipe search takes up to three of them a laser, 1280 columns each; as two
 // passes (heights, then runs) they cost 0.5 M M7 instructions on a pipe at the image border.
 // Returns the run's width (0: none).
-std::uint16_t heights_and_widest_run(const PipeSearch& search, const SeabedLine& line, const PieceSettings& settings,
-                                     std::int32_t* height, PipeSegment& run) {
+std::uint16_t heights_and_widest_run(const PipeSearch& search, const SeabedLine& line, const PieceSettings& settings, std::int32_t* height,
+                                     PipeSegment& run) {
     const HeightOverLine height_over(line);
     const std::int32_t raised = 16 * std::int32_t{settings.min_pipe_height_mm};
     const int gap = settings.max_column_gap;

@@ -108,7 +108,9 @@ inline constexpr int kSheetShiftW = 12;
 class HeightOverLine {
 public:
     explicit HeightOverLine(const SeabedLine& line)
-        : s0_(line.s0), w0_(line.w0), slope_(line.slope_q16),
+        : s0_(line.s0),
+          w0_(line.w0),
+          slope_(line.slope_q16),
           narrow_(line.slope_q16 >= -(std::int64_t{1} << 31) && line.slope_q16 < (std::int64_t{1} << 31)) {}
 
     [[nodiscard]] std::int32_t operator()(std::int32_t s, std::int32_t w) const {
