@@ -106,6 +106,17 @@ inline bool parse_settings(const std::string& text, stripe::ExtractionSettings& 
 }
 
 // The names of the two sheet-table files after "tables " (golden-folder file names).
+// The frame a golden case names ("frame golden:X" in the golden folder, "frame reference:X" in
+// the reference folder); empty if the case names none.
+inline std::string frame_path(const std::string& expected, const std::string& golden_dir, const std::string& reference_dir) {
+    const std::size_t frame_at = expected.find("\nframe ");
+    if (frame_at == std::string::npos) return {};
+    const std::string ref = expected.substr(frame_at + 7, expected.find('\n', frame_at + 1) - frame_at - 7);
+    if (ref.rfind("golden:", 0) == 0) return golden_dir + "/" + ref.substr(7);
+    if (ref.rfind("reference:", 0) == 0) return reference_dir + "/" + ref.substr(10);
+    return {};
+}
+
 inline bool parse_tables(const std::string& text, std::string& laser1, std::string& laser2) {
     const std::size_t at = text.find("\ntables ");
     if (at == std::string::npos) {

@@ -47,12 +47,8 @@ TEST_CASE("golden vectors are reproduced bit for bit", "[golden]") {
         INFO("golden case " << name);
         std::string expected;
         REQUIRE(test::golden::read_text(golden_dir + "/" + name + ".expected", expected));
-        const std::size_t frame_at = expected.find("\nframe ");
-        REQUIRE(frame_at != std::string::npos);
-        const std::string frame_ref = expected.substr(frame_at + 7, expected.find('\n', frame_at + 1) - frame_at - 7);
-        const std::string frame_path = frame_ref.rfind("golden:", 0) == 0
-                                           ? golden_dir + "/" + frame_ref.substr(7)
-                                           : std::string(SLV_REFERENCE_DIR) + "/" + frame_ref.substr(10);
+        const std::string frame_path = test::golden::frame_path(expected, golden_dir, SLV_REFERENCE_DIR);
+        REQUIRE(!frame_path.empty());
         INFO("frame " << frame_path);
         stripe::ExtractionSettings settings;
         REQUIRE(test::golden::parse_settings(expected, settings));

@@ -152,4 +152,13 @@ void column_centres(const image::ImageView& image, RowRange region, const RunCom
     }
 }
 
+void centres_at_peaks(const image::ImageView& image, RowRange region, const CentreSettings& settings, const ColumnScratch& scratch,
+                      ColumnCentres& centres) {
+    if (settings.threshold >= settings.background) {
+        centre_pass<true>(image, region, settings, scratch, centres, false);
+    } else {
+        centre_pass<false>(image, region, settings, scratch, centres, false);
+    }
+}
+
 }  // namespace slv::stripe

@@ -50,6 +50,12 @@ struct ColumnScratch {
 void column_centres(const image::ImageView& image, RowRange region, const RunComponents& components,
                     const CentreSettings& settings, ColumnScratch& scratch, ColumnCentres& centres, bool merge = false);
 
+// The centres by the rule above of the columns whose peak pixel `scratch` gives (best_key != 0;
+// its row best_row), within `region`; the other columns are left as they are. Line streaming
+// (window_centres.hpp) calls it on its windows laid side by side as one image.
+void centres_at_peaks(const image::ImageView& image, RowRange region, const CentreSettings& settings, const ColumnScratch& scratch,
+                      ColumnCentres& centres);
+
 // A mixed column at a piece's end: column u is a seabed column whose neighbour on one side has no
 // centre and that is under 3/4 as bright as its neighbour on the other. Beside a silhouette such a
 // pixel sees the seabed stripe in part and the pipe's flank in the rest, and its centre lies rows
