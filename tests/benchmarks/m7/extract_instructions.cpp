@@ -2,20 +2,23 @@
 // of times, on the Cortex-M7 under QEMU. scripts/m7-instructions-per-frame.sh counts the
 // instructions of two runs with different repetition counts: their difference over the extra
 // repetitions is the cost of one frame, without the set-up (loading the file through semihosting).
-// usage: slv_extract_instructions_m7.elf <case.expected> <repetitions> [extract|floor|rows|histogram|runs]
-// rows, histogram and runs repeat one stage alone (on the regions of a first extraction).
+// usage: slv_extract_instructions_m7.elf <case.expected> <repetitions> [extract|floor|rows|histogram|runs|track]
+// rows, histogram and runs repeat one stage alone (on the regions of a first extraction); track is
+// line streaming's frame (LineTracker: windows from a first extraction, every row, the tracked result).
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 
 #include "../../unit/golden_io.hpp"
+#include "slv/stripe/line_tracker.hpp"
 #include "slv/stripe/row_sums.hpp"
 
 namespace {
 
 slv::stripe::StripeExtractor extractor;  // static: about 150 KiB
 slv::triangulation::CompactSheetTable sheet_tables[2];
+slv::stripe::LineTracker tracker;  // static: about 150 KiB
 
 // The floor: read every byte of the frame once and add it up.
 [[gnu::noinline]] std::uint32_t sum_all_bytes(const std::uint8_t* p, std::size_t n) {
@@ -42,11 +45,8 @@ int main(int argc, char** argv) {
         std::printf("cannot read settings from %s\n", expected_path.c_str());
         return 1;
     }
-    const std::size_t at = expected.find("\nframe ");
-    const std::string ref = expected.substr(at + 7, expected.find('\n', at + 1) - at - 7);
     const std::string dir = expected_path.substr(0, expected_path.rfind('/'));
-    const std::string frame_path =
-        ref.rfind("golden:", 0) == 0 ? dir + "/" + ref.substr(7) : std::string(SLV_REFERENCE_DIR) + "/" + ref.substr(10);
+    const std::string frame_path = slv::test::golden::frame_path(expected, dir, SLV_REFERENCE_DIR);
     slv::test::golden::Frame frame;
     std::string table1;
     std::string table2;
@@ -85,6 +85,16 @@ int main(int argc, char** argv) {
                     checksum += components.run_count();
                 }
             }
+        } else if (mode == "track") {
+            if (tracker.begin(first, settings) != slv::stripe::TrackStatus::Tracked) {
+                std::printf("not trackable: %s\n", slv::stripe::describe(first.status));
+                return 1;
+            }
+            for (std::uint16_t v = 0; v < view.height; ++v) tracker.add_row(v, view.row(v));
+            const slv::stripe::FrameResult* tracked = nullptr;
+            slv::stripe::TrackCounts counts;
+            checksum += static_cast<std::uint32_t>(tracker.finish(extractor, tracked, counts));
+            checksum += tracked != nullptr ? static_cast<std::uint32_t>(tracked->status) : 0U;
         } else {
             checksum += static_cast<std::uint32_t>(extractor.extract(view).status);
         }

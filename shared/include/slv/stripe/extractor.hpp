@@ -39,6 +39,17 @@ public:
     // has been cleared by a refused load_table.
     const FrameResult& extract(const image::ImageView& frame);
 
+    // Line streaming's extraction: the stripes' centres came from windows the previous frame's
+    // centres predicted (window_centres.hpp), so no frame is read. The previous frame's peaks and
+    // attribution stand; each laser's centres go through the pipe search as extract()'s do, with
+    // no walk to the silhouette ends (the boundary points are the segment's end columns). A
+    // previous frame that cannot be tracked (trackable() false) gives StripesAmbiguous: acquire.
+    const FrameResult& extract_tracked(const FrameResult& previous, const ColumnCentres& laser1, const ColumnCentres& laser2,
+                                       std::uint16_t width);
+    // A frame line streaming can track from: an attribution settled on one reading (not the
+    // seabeds' lasers open, not crossing pipes, no region in two bands) and a stripe with centres.
+    [[nodiscard]] static bool trackable(const FrameResult& previous);
+
     [[nodiscard]] const FrameResult& result() const { return result_; }
     [[nodiscard]] const ExtractionSettings& settings() const { return settings_; }
     [[nodiscard]] const std::uint32_t* row_sums() const { return row_sums_.data(); }
@@ -55,6 +66,7 @@ private:
     bool follow_crossing(const image::ImageView& frame, const CrossingReading& reading, std::uint8_t track_of_laser[2]);
     // After find_pipe_segment: the walk to the pipe's silhouette ends (pipe_ends.hpp) and the status
     // that follows from where it stopped.
+    void finish_profile(std::uint16_t width, StripeProfile& profile);
     void find_pipe_ends(const image::ImageView& frame, const StripeRegion& region, const triangulation::CompactSheetTable& sheet,
                         bool seabed_laser_open, StripeProfile& profile);
     [[nodiscard]] DepthHint current_hint() const;
