@@ -21,9 +21,12 @@ namespace {
 void place_windows(const StripeProfile& profile, std::uint16_t width, std::uint16_t max_gap,
                    std::array<std::uint16_t, image::kMaxWidth>& tops) {
     for (std::uint16_t u = 0; u < width; ++u) tops[u] = kNoWindow;
+    // The centre 14-17 rows below the window's top: tops on multiples of 4 rows, so that
+    // neighbouring columns share one and the rows go into the windows in long spans
+    // (WindowedCentres::add_row: 516 k M7 instructions a frame with exact tops, on reference_pb).
     const auto top_of = [](std::int32_t row) {
-        const std::int32_t top = row - kWindowRows / 2;
-        return static_cast<std::uint16_t>(top < 0 ? 0 : top);
+        const std::int32_t top = row - 14;
+        return static_cast<std::uint16_t>(top < 0 ? 0 : (top & ~3));
     };
     int last = -1;  // the last column with a centre
     int first = -1;

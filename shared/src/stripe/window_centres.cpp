@@ -1,5 +1,11 @@
 #include "slv/stripe/window_centres.hpp"
 
+#include <cstring>
+
+#if defined(__ARM_FEATURE_SIMD32)
+#include <arm_acle.h>
+#endif
+
 namespace slv::stripe {
 
 const char* describe(WindowStatus status) {
@@ -24,30 +30,61 @@ WindowStatus WindowedCentres::begin(std::span<const std::uint16_t> tops, std::ui
     skipped_ = false;
     const auto last_top = static_cast<std::uint16_t>(height - kWindowRows);
     const auto clamped = [&](std::uint16_t top) { return top > last_top ? last_top : top; };
-    // Counting sort by top: first count the windows starting at each row (<= 1280 a row) ...
-    for (std::uint32_t v = 0; v <= height; ++v) first_of_top_[v] = 0;
+    // Counting sort by top, in first_span_of_top_ (set again below): count the windows starting
+    // at each row (<= 1280 a row) ...
+    for (std::uint32_t v = 0; v <= height; ++v) first_span_of_top_[v] = 0;
     for (std::uint16_t u = 0; u < width; ++u) {
-        if (tops[u] != kNoWindow) ++first_of_top_[clamped(tops[u]) + 1U];
+        if (tops[u] != kNoWindow) ++first_span_of_top_[clamped(tops[u]) + 1U];
     }
     // ... then each row's first index is the windows starting above it.
     for (std::uint32_t v = 1; v <= height; ++v) {
-        first_of_top_[v] = static_cast<std::uint16_t>(first_of_top_[v] + first_of_top_[v - 1]);
+        first_span_of_top_[v] = static_cast<std::uint16_t>(first_span_of_top_[v] + first_span_of_top_[v - 1]);
     }
-    count_ = first_of_top_[height];
-    // Placed by a running index per top: first_of_top_[top] moves on by one a window, ending at
-    // the next row's start, so it is shifted back afterwards.
+    count_ = first_span_of_top_[height];
+    stride_ = static_cast<std::uint16_t>((count_ + 7U) & ~7U);  // whole pairs of words a row: the brightest search takes 8 windows at once
+    // Placed by a running index per top (u ascending: stable).
     for (std::uint16_t u = 0; u < width; ++u) {
         if (tops[u] == kNoWindow) continue;
         const std::uint16_t top = clamped(tops[u]);
-        const std::uint16_t i = first_of_top_[top]++;
+        const std::uint16_t i = first_span_of_top_[top]++;
         column_[i] = u;
         top_[i] = top;
     }
-    for (std::uint32_t v = height; v > 0; --v) first_of_top_[v] = first_of_top_[v - 1];
-    first_of_top_[0] = 0;
+    // The spans, and for each row the first span whose top is at or below it.
+    span_count_ = 0;
+    for (std::uint16_t i = 0; i < count_; ++i) {
+        if (span_count_ > 0) {
+            Span& last = spans_[span_count_ - 1U];
+            if (last.top == top_[i] && last.column + last.count == column_[i]) {
+                ++last.count;
+                continue;
+            }
+        }
+        spans_[span_count_++] = Span{i, 1, column_[i], top_[i]};
+    }
+    std::uint16_t span = 0;
+    for (std::uint32_t v = 0; v <= height; ++v) {
+        while (span < span_count_ && spans_[span].top < v) ++span;
+        first_span_of_top_[v] = span;
+    }
     started_ = true;
     return WindowStatus::Ok;
 }
+
+namespace {
+
+// n bytes from src to dst, four at a time (unaligned word loads and stores: the Cortex-M7 and
+// x86 both take them).
+inline void copy_bytes(std::uint8_t* dst, const std::uint8_t* src, std::uint32_t n) {
+    for (; n >= 4; n -= 4, src += 4, dst += 4) {
+        std::uint32_t word;
+        std::memcpy(&word, src, 4);
+        std::memcpy(dst, &word, 4);
+    }
+    for (; n > 0; --n) *dst++ = *src++;
+}
+
+}  // namespace
 
 WindowStatus WindowedCentres::add_row(std::uint16_t v, const std::uint8_t* pixels) {
     if (!started_) return WindowStatus::NotStarted;
@@ -58,13 +95,64 @@ WindowStatus WindowedCentres::add_row(std::uint16_t v, const std::uint8_t* pixel
         if (v >= height_) return status;
     }
     next_row_ = static_cast<std::uint16_t>(v + 1);
-    // The windows holding row v: tops in [v - kWindowRows + 1, v].
-    const std::uint16_t from = first_of_top_[v + 1U > kWindowRows ? v + 1U - kWindowRows : 0U];
-    const std::uint16_t to = first_of_top_[v + 1U];
-    for (std::uint32_t i = from; i < to; ++i) {
-        pixels_[(v - top_[i]) * std::uint32_t{count_} + i] = pixels[column_[i]];
+    // The spans holding row v: tops in [v - kWindowRows + 1, v].
+    const std::uint16_t from = first_span_of_top_[v + 1U > kWindowRows ? v + 1U - kWindowRows : 0U];
+    const std::uint16_t to = first_span_of_top_[v + 1U];
+    for (std::uint32_t k = from; k < to; ++k) {
+        const Span& span = spans_[k];
+        copy_bytes(&pixels_[(v - span.top) * std::uint32_t{stride_} + span.first], pixels + span.column, span.count);
     }
     return status;
+}
+
+void WindowedCentres::find_brightest() {
+    const std::uint32_t stride = stride_;
+#if defined(__ARM_FEATURE_SIMD32)
+    // Eight windows at a time, two words of each row (stride_ is whole pairs of words; padding
+    // lanes past count_ are ignored). USUB8 best - w sets a lane's GE flag
+    // where best >= w; SEL keeps those lanes of best and of their rows, so a lower row wins only
+    // where it is strictly brighter: 1.3 M7 instructions a pixel.
+    for (std::uint32_t i = 0; i < count_; i += 8) {
+        const std::uint8_t* p = &pixels_[i];
+        std::uint32_t best_a = 0, best_b = 0;
+        std::memcpy(&best_a, p, 4);
+        std::memcpy(&best_b, p + 4, 4);
+        std::uint32_t rows_a = 0, rows_b = 0, row_word = 0;
+        for (std::uint32_t k = 1; k < kWindowRows; ++k) {
+            p += stride;
+            std::uint32_t a = 0, b = 0;
+            std::memcpy(&a, p, 4);
+            std::memcpy(&b, p + 4, 4);
+            row_word += 0x01010101U;
+            (void)__usub8(best_a, a);
+            best_a = __sel(best_a, a);
+            rows_a = __sel(rows_a, row_word);
+            (void)__usub8(best_b, b);
+            best_b = __sel(best_b, b);
+            rows_b = __sel(rows_b, row_word);
+        }
+        for (std::uint32_t lane = 0; lane < 8 && i + lane < count_; ++lane) {
+            const std::uint32_t best = lane < 4 ? best_a : best_b;
+            const std::uint32_t rows = lane < 4 ? rows_a : rows_b;
+            brightest_gray_[i + lane] = static_cast<std::uint8_t>(best >> (8 * (lane & 3U)));
+            brightest_row_[i + lane] = static_cast<std::uint16_t>((rows >> (8 * (lane & 3U))) & 0xFFU);
+        }
+    }
+#else
+    for (std::uint32_t i = 0; i < count_; ++i) {
+        std::uint8_t gray = pixels_[i];
+        std::uint16_t row = 0;
+        for (std::uint32_t k = 1; k < kWindowRows; ++k) {
+            const std::uint8_t g = pixels_[k * stride + i];
+            if (g > gray) {
+                gray = g;
+                row = static_cast<std::uint16_t>(k);
+            }
+        }
+        brightest_gray_[i] = gray;
+        brightest_row_[i] = row;
+    }
+#endif
 }
 
 WindowStatus WindowedCentres::finish(const CentreSettings& settings, ColumnCentres& out, WindowCounts& counts) {
@@ -82,23 +170,16 @@ WindowStatus WindowedCentres::finish(const CentreSettings& settings, ColumnCentr
     if (count_ == 0) return WindowStatus::Ok;
     // Each window's brightest pixel, the upper one on ties (column_centres' rule within a
     // component); none where nothing is above the threshold.
+    find_brightest();
     for (std::uint32_t i = 0; i < count_; ++i) {
-        std::uint32_t brightest = 0;
-        std::uint8_t gray = pixels_[i];
-        for (std::uint32_t k = 1; k < kWindowRows; ++k) {
-            const std::uint8_t g = pixels_[k * count_ + i];
-            if (g > gray) {
-                gray = g;
-                brightest = k;
-            }
-        }
+        const std::uint8_t gray = brightest_gray_[i];
         peaks_.best_key[i] = gray > settings.threshold ? gray : 0U;
-        peaks_.best_row[i] = static_cast<std::uint16_t>(brightest);
+        peaks_.best_row[i] = brightest_row_[i];
         window_centres_.state[i] = ColumnState::Empty;
         window_centres_.v_q8[i] = 0;
         window_centres_.peak[i] = 0;
     }
-    const image::ImageView windows{pixels_.data(), count_, kWindowRows, count_};
+    const image::ImageView windows{pixels_.data(), count_, kWindowRows, stride_};
     centres_at_peaks(windows, RowRange{0, kWindowRows - 1}, settings, peaks_, window_centres_);
     for (std::uint32_t i = 0; i < count_; ++i) {
         const std::uint16_t u = column_[i];

@@ -56,14 +56,30 @@ private:
     std::uint16_t width_ = 0, height_ = 0;
     std::uint16_t next_row_ = 0;  // the row add_row expects
     std::uint16_t count_ = 0;     // columns with a window
-    // The window columns ordered by their window's top (a counting sort): at row v the columns
-    // whose window holds v are those with top in [v - kWindowRows + 1, v], one contiguous range.
+    std::uint16_t stride_ = 0;    // bytes a row of the window image: count_ rounded up to a multiple of 8
+    // The window columns ordered by their window's top, then column (a stable counting sort).
     std::array<std::uint16_t, image::kMaxWidth> column_{};
     std::array<std::uint16_t, image::kMaxWidth> top_{};
-    std::array<std::uint16_t, image::kMaxHeight + 1> first_of_top_{};  // first sorted index with top >= v
+    // Spans: runs of windows with one top over consecutive columns (a stripe's row changes every
+    // few columns), in the same order. At row v the spans whose window holds v are those with top
+    // in [v - kWindowRows + 1, v], one contiguous range, and each takes one contiguous piece of
+    // the row: a copy of its columns, not a byte a window (10.7 M7 instructions a pixel that way).
+    struct Span {
+        std::uint16_t first = 0;   // index of its first window
+        std::uint16_t count = 0;   // windows
+        std::uint16_t column = 0;  // column of its first window
+        std::uint16_t top = 0;
+    };
+    std::uint16_t span_count_ = 0;
+    std::array<Span, image::kMaxWidth> spans_{};
+    std::array<std::uint16_t, image::kMaxHeight + 1> first_span_of_top_{};  // first span with top >= v
+    void find_brightest();
+
     // The windows side by side as one image, count_ wide and kWindowRows high: row k of window i
-    // at k * count_ + i. The centres are column_centres' (centres_at_peaks) on that image.
+    // at k * stride_ + i. The centres are column_centres' (centres_at_peaks) on that image.
     std::array<std::uint8_t, image::kMaxWidth * kWindowRows> pixels_{};
+    std::array<std::uint8_t, image::kMaxWidth> brightest_gray_{};  // per window: its brightest pixel
+    std::array<std::uint16_t, image::kMaxWidth> brightest_row_{};  // and that pixel's row in the window
     ColumnScratch peaks_{};           // per window: its brightest pixel's row
     ColumnCentres window_centres_{};  // per window, rows counted from its top
 };
