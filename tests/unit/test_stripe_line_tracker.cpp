@@ -93,7 +93,7 @@ TEST_CASE("line tracking on the golden frames: what the whole-frame extraction f
         const FrameResult* tracked = nullptr;
         TrackCounts counts;
         const TrackStatus status = track(*tracker, *extractor, *whole, *c, 0, tracked, counts);
-        if (!StripeExtractor::trackable(*whole)) {
+        if (!TrackingExtractor::trackable(*whole)) {
             CHECK(status == TrackStatus::NotTrackable);
             continue;
         }

@@ -58,7 +58,7 @@ void place_windows(const StripeProfile& profile, std::uint16_t width, std::uint1
 
 TrackStatus LineTracker::begin(const FrameResult& previous, const ExtractionSettings& settings) {
     begun_ = false;
-    if (!StripeExtractor::trackable(previous)) return TrackStatus::NotTrackable;
+    if (!TrackingExtractor::trackable(previous)) return TrackStatus::NotTrackable;
     previous_ = previous;
     width_ = settings.image_width;
     for (std::size_t laser = 0; laser < 2; ++laser) {
@@ -83,7 +83,7 @@ WindowStatus LineTracker::add_row(std::uint16_t v, const std::uint8_t* pixels) {
     return a != WindowStatus::Ok ? a : b;
 }
 
-TrackStatus LineTracker::finish(StripeExtractor& extractor, const FrameResult*& result, TrackCounts& counts) {
+TrackStatus LineTracker::finish(TrackingExtractor& extractor, const FrameResult*& result, TrackCounts& counts) {
     result = nullptr;
     counts = TrackCounts{};
     if (!begun_) return TrackStatus::NotTrackable;

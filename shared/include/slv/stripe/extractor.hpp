@@ -18,15 +18,13 @@
 #include "slv/stripe/settings.hpp"
 #include "slv/stripe/sheet_geometry.hpp"
 #include "slv/stripe/stripe_regions.hpp"
+#include "slv/stripe/tracking_extractor.hpp"
 
 namespace slv::stripe {
 
-class StripeExtractor {
+class StripeExtractor : public TrackingExtractor {
 public:
-    // Takes the settings and the sheet geometry (the caller keeps the tables alive) if they are
-    // valid together. Refused settings keep the previous ones (or none); a refused geometry leaves
-    // the extractor unconfigured (its tables may be the previous ones, reloaded in place and
-    // damaged). Forgets the previous frames. After reloading a table, configure again.
+    // TrackingExtractor::configure, and forgets the previous frames.
     SettingsCheck configure(const ExtractionSettings& settings, const SheetGeometry& geometry);
 
     // The camera-to-seabed depth along the optical axis from outside (the DVL's altitude through
@@ -39,19 +37,6 @@ public:
     // has been cleared by a refused load_table.
     const FrameResult& extract(const image::ImageView& frame);
 
-    // Line streaming's extraction: the stripes' centres came from windows the previous frame's
-    // centres predicted (window_centres.hpp), so no frame is read. The previous frame's peaks and
-    // attribution stand; each laser's centres go through the pipe search as extract()'s do, with
-    // no walk to the silhouette ends (the boundary points are the segment's end columns). A
-    // previous frame that cannot be tracked (trackable() false) gives StripesAmbiguous: acquire.
-    const FrameResult& extract_tracked(const FrameResult& previous, const ColumnCentres& laser1, const ColumnCentres& laser2,
-                                       std::uint16_t width);
-    // A frame line streaming can track from: an attribution settled on one reading (not the
-    // seabeds' lasers open, not crossing pipes, no region in two bands) and a stripe with centres.
-    [[nodiscard]] static bool trackable(const FrameResult& previous);
-
-    [[nodiscard]] const FrameResult& result() const { return result_; }
-    [[nodiscard]] const ExtractionSettings& settings() const { return settings_; }
     [[nodiscard]] const std::uint32_t* row_sums() const { return row_sums_.data(); }
     [[nodiscard]] const std::int32_t* second_difference() const { return second_difference_.data(); }
 
@@ -66,17 +51,11 @@ private:
     bool follow_crossing(const image::ImageView& frame, const CrossingReading& reading, std::uint8_t track_of_laser[2]);
     // After find_pipe_segment: the walk to the pipe's silhouette ends (pipe_ends.hpp) and the status
     // that follows from where it stopped.
-    void finish_profile(std::uint16_t width, StripeProfile& profile);
     void find_pipe_ends(const image::ImageView& frame, const StripeRegion& region, const triangulation::CompactSheetTable& sheet,
                         bool seabed_laser_open, StripeProfile& profile);
     [[nodiscard]] DepthHint current_hint() const;
-    void summarise();
 
-    // All-zero bytes until configure(): every member of the object is then zero-initialised, so a
-    // static extractor lives in .bss instead of taking its size in flash as an initialised copy.
-    ExtractionSettings settings_ = std::bit_cast<ExtractionSettings>(std::array<std::uint8_t, sizeof(ExtractionSettings)>{});
-    bool configured_ = false;
-    SheetGeometry geometry_{};
+    // Zero-initialised like the base (a static extractor stays in .bss).
     std::uint16_t external_hint_mm_ = 0;
     // The last attributed frame's seabed depths (valid once have_previous_), and frames since.
     // Zero-initialised like everything here, so a static extractor stays in .bss.
@@ -89,12 +68,9 @@ private:
     PeakFootprints footprints_{};
     RunComponents components_{};
     ColumnScratch scratch_{};
-    ColumnCentres centres_{};
-    PipeSearch pipe_search_{};
     CrossingStripes crossing_{};
     std::uint16_t crossing_first_ = 0;  // columns either crossing stripe was followed in and 4 beyond, inclusive
     std::uint16_t crossing_last_ = 0;
-    FrameResult result_{};
 };
 
 }  // namespace slv::stripe

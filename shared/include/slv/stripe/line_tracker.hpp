@@ -1,6 +1,6 @@
 #pragma once
 // Line streaming's frame: windows placed from the previous frame's stripes, the rows as the camera
-// delivers them, and the tracked result (StripeExtractor::extract_tracked). No frame is kept: the
+// delivers them, and the tracked result (TrackingExtractor::extract_tracked). No frame is kept: the
 // windows hold kWindowRows rows a column.
 //
 // Each laser's windows are centred on the previous frame's centres. Columns without one between
@@ -16,7 +16,7 @@
 #include <array>
 #include <cstdint>
 
-#include "slv/stripe/extractor.hpp"
+#include "slv/stripe/tracking_extractor.hpp"
 #include "slv/stripe/window_centres.hpp"
 
 namespace slv::stripe {
@@ -24,7 +24,7 @@ namespace slv::stripe {
 enum class TrackStatus : std::uint8_t {
     Tracked,         // the stripes stayed in their windows: the result stands
     Lost,            // a stripe left its predicted rows: acquire the next frame again
-    NotTrackable,    // the previous frame gives nothing to track (StripeExtractor::trackable)
+    NotTrackable,    // the previous frame gives nothing to track (TrackingExtractor::trackable)
     RowsIncomplete,  // a row was missed or the frame ended early (WindowStatus): no result
 };
 [[nodiscard]] const char* describe(TrackStatus status);
@@ -42,7 +42,7 @@ public:
     TrackStatus begin(const FrameResult& previous, const ExtractionSettings& settings);
     WindowStatus add_row(std::uint16_t v, const std::uint8_t* pixels);
     // The frame's result (extract_tracked on the windows' centres) and how the tracking went.
-    TrackStatus finish(StripeExtractor& extractor, const FrameResult*& result, TrackCounts& counts);
+    TrackStatus finish(TrackingExtractor& extractor, const FrameResult*& result, TrackCounts& counts);
 
 private:
     bool begun_ = false;
