@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "golden_io.hpp"
+#include "slv/stripe/line_acquisition.hpp"
 #include "slv/stripe/line_tracker.hpp"
 
 using namespace slv;
@@ -193,4 +194,74 @@ TEST_CASE("line tracking: nothing to track, and missed rows, are reported", "[st
     CHECK(tracker->finish(*extractor, result, counts) == TrackStatus::RowsIncomplete);
     CHECK(result == nullptr);
     CHECK(std::string(describe(TrackStatus::Lost)).find("acquire") != std::string::npos);
+}
+
+TEST_CASE("line acquisition on the golden frames: rows, then columns, then a tracked frame like the whole-frame one",
+          "[stripe][track][acquire][golden]") {
+    // Three frames of a still scene (the golden frame three times): row sums, the regions'
+    // brightest pixels and Otsu, then the first tracked frame, against extract() on the same frame.
+    const GoldenSet set;
+    auto extractor = std::make_unique<StripeExtractor>();
+    auto tables = std::make_unique<triangulation::CompactSheetTable[]>(2);
+    auto acquisition = std::make_unique<LineAcquisition>();
+    auto tracker = std::make_unique<LineTracker>();
+    auto whole = std::make_unique<FrameResult>();
+    auto seed = std::make_unique<FrameResult>();
+    auto c = std::make_unique<GoldenCase>();
+    int acquired = 0, same_status = 0, refused = 0, trackable = 0;
+    long centred = 0, same_centre = 0;
+    for (const std::string& name : set.names) {
+        if (!set.load(name, *c, tables.get())) continue;
+        INFO("golden case " << name);
+        REQUIRE(extractor->configure(c->settings, SheetGeometry{{&tables[0], &tables[1]}}).ok);
+        *whole = extractor->extract(c->frame.view());
+        trackable += TrackingExtractor::trackable(*whole) ? 1 : 0;
+        const image::ImageView view = c->frame.view();
+        REQUIRE(acquisition->begin_rows(*extractor) == AcquireStatus::Ok);
+        for (std::uint16_t v = 0; v < view.height; ++v) REQUIRE(acquisition->add_row(v, view.row(v)) == AcquireStatus::Ok);
+        const AcquireStatus rows = acquisition->finish_rows(DepthHint{});
+        if (rows != AcquireStatus::Ok) {
+            INFO("rows: " << describe(rows) << "; whole frame " << describe(whole->status));
+            CHECK(rows == AcquireStatus::NoStripes);
+            ++refused;
+            continue;
+        }
+        REQUIRE(acquisition->begin_columns() == AcquireStatus::Ok);
+        for (std::uint16_t v = 0; v < view.height; ++v) REQUIRE(acquisition->add_row(v, view.row(v)) == AcquireStatus::Ok);
+        const AcquireStatus columns = acquisition->finish_columns(*seed);
+        INFO("columns: " << describe(columns));
+        if (columns != AcquireStatus::Ok) {
+            ++refused;
+            continue;
+        }
+        for (std::size_t laser = 0; laser < 2; ++laser) {
+            INFO("laser " << laser);
+            CHECK(seed->stripes[laser].threshold == whole->stripes[laser].threshold);
+        }
+        const FrameResult* tracked = nullptr;
+        TrackCounts counts;
+        const TrackStatus status = track(*tracker, *extractor, *seed, *c, 0, tracked, counts);
+        INFO("track: " << describe(status));
+        REQUIRE(status == TrackStatus::Tracked);
+        ++acquired;
+        INFO("whole " << describe(whole->status) << " tracked " << describe(tracked->status));
+        CHECK(tracked->status == whole->status);
+        same_status += tracked->status == whole->status ? 1 : 0;
+        for (std::size_t laser = 0; laser < 2; ++laser) {
+            for (std::uint16_t u = 0; u < view.width; ++u) {
+                if (whole->stripes[laser].column_class[u] == ColumnClass::None) continue;
+                ++centred;
+                same_centre += tracked->stripes[laser].column_class[u] == whole->stripes[laser].column_class[u] &&
+                                       tracked->stripes[laser].centre_v_q8[u] == whole->stripes[laser].centre_v_q8[u]
+                                   ? 1
+                                   : 0;
+            }
+        }
+    }
+    INFO("acquired " << acquired << " of " << trackable << " trackable; refused " << refused << "; same status " << same_status
+                     << "; centres " << same_centre << " of " << centred);
+    CHECK(acquired >= trackable - 1);
+    CHECK(same_centre * 100 >= centred * 97);
+    WARN("line acquisition: " << acquired << " acquired (whole-frame trackable " << trackable << "), " << same_status
+                              << " with the whole frame's status, centres " << same_centre << " of " << centred << " as the whole frame's");
 }

@@ -2,15 +2,17 @@
 // of times, on the Cortex-M7 under QEMU. scripts/m7-instructions-per-frame.sh counts the
 // instructions of two runs with different repetition counts: their difference over the extra
 // repetitions is the cost of one frame, without the set-up (loading the file through semihosting).
-// usage: slv_extract_instructions_m7.elf <case.expected> <repetitions> [extract|floor|rows|histogram|runs|track]
+// usage: slv_extract_instructions_m7.elf <case.expected> <repetitions> [extract|floor|rows|histogram|runs|track|acquire_rows|acquire]
 // rows, histogram and runs repeat one stage alone (on the regions of a first extraction); track is
-// line streaming's frame (LineTracker: windows from a first extraction, every row, the tracked result).
+// line streaming's frame (LineTracker: windows from a first extraction, every row, the tracked result);
+// acquire_rows is line streaming's first acquisition frame, acquire both (LineAcquisition).
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 
 #include "../../unit/golden_io.hpp"
+#include "slv/stripe/line_acquisition.hpp"
 #include "slv/stripe/line_tracker.hpp"
 #include "slv/stripe/row_sums.hpp"
 
@@ -18,7 +20,9 @@ namespace {
 
 slv::stripe::StripeExtractor extractor;  // static: about 150 KiB
 slv::triangulation::CompactSheetTable sheet_tables[2];
-slv::stripe::LineTracker tracker;  // static: about 150 KiB
+slv::stripe::LineTracker tracker;  // static: about 190 KiB
+slv::stripe::LineAcquisition acquisition;
+slv::stripe::FrameResult seed;
 
 // The floor: read every byte of the frame once and add it up.
 [[gnu::noinline]] std::uint32_t sum_all_bytes(const std::uint8_t* p, std::size_t n) {
@@ -84,6 +88,21 @@ int main(int argc, char** argv) {
                     components.label(view, rows, slv::stripe::RunThresholds{s.threshold, s.threshold});
                     checksum += components.run_count();
                 }
+            }
+        } else if (mode == "acquire_rows" || mode == "acquire") {
+            // acquire: both acquisition frames (rows, then columns); the columns' frame alone is
+            // the difference to acquire_rows.
+            acquisition.begin_rows(extractor);
+            for (std::uint16_t v = 0; v < view.height; ++v) acquisition.add_row(v, view.row(v));
+            const slv::stripe::AcquireStatus rows = acquisition.finish_rows({});
+            if (rows != slv::stripe::AcquireStatus::Ok) {
+                std::printf("acquisition: %s\n", slv::stripe::describe(rows));
+                return 1;
+            }
+            if (mode == "acquire") {
+                acquisition.begin_columns();
+                for (std::uint16_t v = 0; v < view.height; ++v) acquisition.add_row(v, view.row(v));
+                checksum += static_cast<std::uint32_t>(acquisition.finish_columns(seed));
             }
         } else if (mode == "track") {
             if (tracker.begin(first, settings) != slv::stripe::TrackStatus::Tracked) {

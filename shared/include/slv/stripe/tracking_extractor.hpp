@@ -37,6 +37,8 @@ public:
 
     [[nodiscard]] const FrameResult& result() const { return result_; }
     [[nodiscard]] const ExtractionSettings& settings() const { return settings_; }
+    [[nodiscard]] const SheetGeometry& geometry() const { return geometry_; }
+    [[nodiscard]] bool configured() const { return configured_; }
 
 protected:
     // False (and unconfigured from then on) once a table in use was cleared by a refused load.
