@@ -59,6 +59,30 @@ TEST_CASE("feature packet: round trip, size, and a frame fits the serial tether"
     CHECK(longer == p);
 }
 
+TEST_CASE("feature packet: the line mode rides in flags bits 1-2, next to the pose flag", "[protocol]") {
+    for (const LineMode mode : {LineMode::WholeFrame, LineMode::Tracked, LineMode::Acquiring, LineMode::Lost}) {
+        INFO(describe(mode));
+        FeaturePacket p = sample_feature();
+        p.line_mode = mode;
+        std::uint8_t bytes[kFeaturePayloadSize] = {};
+        REQUIRE(encode_feature_payload(p, bytes).status == PayloadStatus::Ok);
+        CHECK((bytes[19] & 0x01) == (p.pose_present ? 1 : 0));
+        CHECK(((bytes[19] >> 1) & 0x03) == static_cast<int>(mode));
+        CHECK((bytes[19] & 0xF8) == 0);
+        FeaturePacket d;
+        REQUIRE(decode_feature_payload(bytes, d).status == PayloadStatus::Ok);
+        CHECK(d.line_mode == mode);
+        CHECK(d == p);
+    }
+    // Reserved bits 3..7 are ignored on read.
+    std::uint8_t bytes[kFeaturePayloadSize] = {};
+    REQUIRE(encode_feature_payload(sample_feature(), bytes).status == PayloadStatus::Ok);
+    bytes[19] = static_cast<std::uint8_t>(bytes[19] | 0xF8);
+    FeaturePacket d;
+    REQUIRE(decode_feature_payload(bytes, d).status == PayloadStatus::Ok);
+    CHECK(d == sample_feature());
+}
+
 TEST_CASE("feature packet: refusals name the field", "[protocol]") {
     std::uint8_t bytes[kFeaturePayloadSize] = {};
     REQUIRE(encode_feature_payload(sample_feature(), bytes).status == PayloadStatus::Ok);

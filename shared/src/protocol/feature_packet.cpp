@@ -7,6 +7,7 @@ namespace slv::protocol {
 namespace {
 
 constexpr std::uint8_t kPosePresentFlag = 0x01;
+constexpr int kLineModeShift = 1;  // flags bits 1-2
 
 void put_point(ByteWriter& w, const features::ImagePointQ8& p) {
     w.i32(p.u_q8);
@@ -29,7 +30,8 @@ bool operator==(const FeaturePacket& a, const FeaturePacket& b) {
            a.pose_status == b.pose_status && a.verdict == b.verdict && same(a.boundary.p1l, b.boundary.p1l) &&
            same(a.boundary.p1r, b.boundary.p1r) && same(a.boundary.p2l, b.boundary.p2l) && same(a.boundary.p2r, b.boundary.p2r) &&
            same(a.centroid, b.centroid) && a.du_q8 == b.du_q8 && a.dv_q8 == b.dv_q8 && a.pose.x_mm_q16 == b.pose.x_mm_q16 &&
-           a.pose.y_mm_q16 == b.pose.y_mm_q16 && a.pose.z_mm_q16 == b.pose.z_mm_q16 && a.pose.heading_rad_q16 == b.pose.heading_rad_q16;
+           a.pose.y_mm_q16 == b.pose.y_mm_q16 && a.pose.z_mm_q16 == b.pose.z_mm_q16 && a.pose.heading_rad_q16 == b.pose.heading_rad_q16 &&
+           a.line_mode == b.line_mode;
 }
 
 PayloadResult encode_feature_payload(const FeaturePacket& p, std::span<std::uint8_t> out) {
@@ -41,7 +43,7 @@ PayloadResult encode_feature_payload(const FeaturePacket& p, std::span<std::uint
     w.u8(static_cast<std::uint8_t>(p.frame_status));
     w.u8(static_cast<std::uint8_t>(p.stripe_status[0]));
     w.u8(static_cast<std::uint8_t>(p.stripe_status[1]));
-    w.u8(p.pose_present ? kPosePresentFlag : 0);
+    w.u8(static_cast<std::uint8_t>((p.pose_present ? kPosePresentFlag : 0) | (static_cast<unsigned>(p.line_mode) << kLineModeShift)));
     w.u8(p.pose_present ? static_cast<std::uint8_t>(p.pose_status) : 0);
     w.u8(static_cast<std::uint8_t>(p.verdict));
     put_point(w, p.boundary.p1l);
@@ -58,6 +60,16 @@ PayloadResult encode_feature_payload(const FeaturePacket& p, std::span<std::uint
     w.i32(pose.heading_rad_q16);
     if (w.overflow() || w.size() != kFeaturePayloadSize) return {PayloadStatus::TooLarge, "feature payload", 0};
     return {PayloadStatus::Ok, nullptr, w.size()};
+}
+
+const char* describe(LineMode mode) {
+    switch (mode) {
+        case LineMode::WholeFrame: return "whole frame";
+        case LineMode::Tracked: return "line streaming: tracked from the previous frame";
+        case LineMode::Acquiring: return "line streaming: acquiring the stripes (no stripes this frame)";
+        case LineMode::Lost: return "line streaming: the stripes left their predicted rows (no stripes; acquiring again)";
+    }
+    return "unknown line mode";
 }
 
 PayloadResult decode_feature_payload(std::span<const std::uint8_t> payload, FeaturePacket& p) {
@@ -83,6 +95,7 @@ PayloadResult decode_feature_payload(std::span<const std::uint8_t> payload, Feat
     d.frame_status = static_cast<stripe::FrameStatus>(frame_status);
     d.stripe_status = {static_cast<stripe::StripeStatus>(stripe1), static_cast<stripe::StripeStatus>(stripe2)};
     d.pose_present = (flags & kPosePresentFlag) != 0;
+    d.line_mode = static_cast<LineMode>((flags >> kLineModeShift) & 0x3U);
     d.pose_status = static_cast<features::PipePoseStatus>(pose_status);
     d.verdict = static_cast<features::FeatureVerdict>(verdict);
     d.boundary.p1l = get_point(r);
@@ -105,8 +118,9 @@ PayloadResult decode_feature_payload(std::span<const std::uint8_t> payload, Feat
 }
 
 FeaturePacket make_feature_packet(std::uint32_t frame_sequence, const ExposureTime& exposure, const stripe::FrameResult& result,
-                                  const features::FeatureCheckResult* check, const features::PipePoseResult* pose) {
+                                  const features::FeatureCheckResult* check, const features::PipePoseResult* pose, LineMode line_mode) {
     FeaturePacket p;
+    p.line_mode = line_mode;
     p.frame_sequence = frame_sequence;
     p.exposure_start_us = exposure.start_us;
     p.exposure_us = exposure.duration_us;

@@ -8,7 +8,8 @@
 //   16     1     frame_status        u8    stripe::FrameStatus
 //   17     2     stripe_status[2]    u8    stripe::StripeStatus of laser 1, laser 2
 //   19     1     flags               u8    bit 0: pose present (eq. 5 was run: a table is loaded and the
-//                                            frame has features); bits 1..7 reserved (0, ignored on read)
+//                                            frame has features); bits 1-2: LineMode (0 whole frame);
+//                                            bits 3..7 reserved (0, ignored on read)
 //   20     1     pose_status         u8    features::PipePoseStatus, as compute_pipe_pose documents
 //                                            which fields it filled (0 when absent)
 //   21     1     verdict             u8    features::FeatureVerdict (eq. 7)
@@ -30,6 +31,15 @@ namespace slv::protocol {
 
 inline constexpr std::size_t kFeaturePayloadSize = 86;
 
+// How the frame was extracted (flags bits 1-2; a host that predates them reads whole frames).
+enum class LineMode : std::uint8_t {
+    WholeFrame = 0,  // from the whole frame (StripeExtractor::extract)
+    Tracked = 1,     // line streaming, from windows the previous frame placed (LineTracker)
+    Acquiring = 2,   // line streaming, a frame of the acquisition (LineAcquisition): no stripes of its own
+    Lost = 3,        // line streaming: the stripes left their predicted rows; no stripes, acquired again
+};
+[[nodiscard]] const char* describe(LineMode mode);
+
 struct FeaturePacket {
     std::uint32_t frame_sequence = 0;
     std::uint64_t exposure_start_us = 0;
@@ -44,6 +54,7 @@ struct FeaturePacket {
     std::int32_t du_q8 = 0;
     std::int32_t dv_q8 = 0;
     features::PipePose pose{};
+    LineMode line_mode = LineMode::WholeFrame;
 };
 
 // Field by field (features' point types have no comparison of their own).
@@ -64,6 +75,6 @@ struct ExposureTime {
 // and eq. 5's pose (nullptr: no pose, e.g. no table uploaded yet).
 [[nodiscard]] FeaturePacket make_feature_packet(std::uint32_t frame_sequence, const ExposureTime& exposure,
                                                 const stripe::FrameResult& result, const features::FeatureCheckResult* check,
-                                                const features::PipePoseResult* pose);
+                                                const features::PipePoseResult* pose, LineMode line_mode = LineMode::WholeFrame);
 
 }  // namespace slv::protocol
