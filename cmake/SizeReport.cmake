@@ -3,7 +3,7 @@
 # External RAM (sections at or above 0x60000000: frame buffers) is listed but not counted in
 # the on-chip static RAM.
 # usage: cmake -DSIZE=<arm-none-eabi-size> -DLIB=<libslv_shared.a> -DELF=<image.elf> -DOUT=<report>
-#              [-DFLASH_BUDGET=bytes] [-DRAM_BUDGET=bytes] -P SizeReport.cmake
+#              [-DFLASH_BUDGET=bytes] [-DRAM_BUDGET=bytes] [-DEXTERNAL_BUDGET=bytes] -P SizeReport.cmake
 foreach(var SIZE LIB ELF OUT)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "SizeReport: -D${var}=... is required")
@@ -52,13 +52,22 @@ set(verdict OK)
 if(flash GREATER FLASH_BUDGET OR ram GREATER RAM_BUDGET)
   set(verdict "OVER BUDGET")
 endif()
+# -DEXTERNAL_BUDGET=bytes: the external RAM the image may use (0 for line streaming: no frame buffer).
+if(DEFINED EXTERNAL_BUDGET AND external GREATER EXTERNAL_BUDGET)
+  set(verdict "OVER BUDGET (external RAM ${external} > ${EXTERNAL_BUDGET})")
+endif()
 
+set(external_note "")
+if(DEFINED EXTERNAL_BUDGET)
+  set(external_note " (budget ${EXTERNAL_BUDGET})")
+endif()
 file(WRITE ${OUT} "Size report of the Cortex-M7 build (arm-none-eabi-size, bytes)\n\n"
   "== ${LIB} (per object, then totals)\n${lib_sizes}\n"
   "== ${ELF}\n${elf_sizes}\n"
   "External RAM (0x60000000, not on-chip; in bss above):\n${external_list}\n"
   "flash      = text + data                  = ${flash} (budget ${FLASH_BUDGET})\n"
   "static RAM = data + bss - external RAM    = ${ram} (budget ${RAM_BUDGET}; includes the stack)\n"
+  "external RAM                              = ${external}${external_note}\n"
   "verdict: ${verdict}\n")
 
 message(STATUS "size report: flash ${flash}/${FLASH_BUDGET}, static RAM ${ram}/${RAM_BUDGET} bytes: ${verdict} (${OUT})")

@@ -30,3 +30,12 @@ add_custom_target(size-report-firmware-qemu ALL
   COMMENT "Size report and firmware budgets: slv_firmware_qemu"
   VERBATIM)
 add_dependencies(size-report-firmware-qemu slv_firmware_core slv_firmware_qemu)
+
+# The line-streaming image: the same budgets, and no external RAM at all (no frame buffer).
+add_custom_target(size-report-firmware-qemu-line ALL
+  COMMAND ${CMAKE_COMMAND} -DSIZE=${SLV_ARM_SIZE} -DLIB=$<TARGET_FILE:slv_firmware_core>
+          -DELF=$<TARGET_FILE:slv_firmware_qemu_line> -DOUT=${CMAKE_BINARY_DIR}/size-report-firmware-qemu-line.txt
+          -DFLASH_BUDGET=262144 -DRAM_BUDGET=524288 -DEXTERNAL_BUDGET=0 -P ${PROJECT_SOURCE_DIR}/cmake/SizeReport.cmake
+  COMMENT "Size report and firmware budgets: slv_firmware_qemu_line"
+  VERBATIM)
+add_dependencies(size-report-firmware-qemu-line slv_firmware_core slv_firmware_qemu_line)

@@ -12,6 +12,7 @@ set(SLV_FIRMWARE_CORE_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/firmware/board/board.cpp ${PROJECT_SOURCE_DIR}/firmware/core/telemetry.cpp
   ${PROJECT_SOURCE_DIR}/firmware/core/loop_settings.cpp ${PROJECT_SOURCE_DIR}/firmware/core/frame_loop.cpp
   ${PROJECT_SOURCE_DIR}/firmware/core/packet_sink.cpp ${PROJECT_SOURCE_DIR}/firmware/core/command_link.cpp
+  ${PROJECT_SOURCE_DIR}/firmware/core/frame_extraction.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/firmware/test_frame_loop.cpp ${CMAKE_CURRENT_SOURCE_DIR}/firmware/test_packet_link.cpp)
 
 if(NOT SLV_DEVICE_BUILD)

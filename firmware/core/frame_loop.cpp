@@ -18,8 +18,8 @@ std::uint32_t elapsed_us(std::uint64_t start_us, std::uint64_t end_us) {
 
 }  // namespace
 
-FrameLoop::FrameLoop(board::Board& board, FrameSink& sink, CommandInput* commands)
-    : board_(board), sink_(sink), commands_(commands), tables_{zero_table(), zero_table()} {}
+FrameLoop::FrameLoop(board::Board& board, FrameExtraction& extraction, FrameSink& sink, CommandInput* commands)
+    : board_(board), sink_(sink), commands_(commands), extraction_(extraction), tables_{zero_table(), zero_table()} {}
 
 void FrameLoop::load_table(int laser) {
     TableState& state = telemetry_.tables[static_cast<std::size_t>(laser)];
@@ -46,7 +46,7 @@ stripe::SettingsCheck FrameLoop::configure(const LoopSettings& settings) {
     feature_check_.reset();
     load_table(0);
     load_table(1);
-    const stripe::SettingsCheck geometry = extractor_.configure(settings.extraction, stripe::SheetGeometry{{&tables_[0], &tables_[1]}});
+    const stripe::SettingsCheck geometry = extraction_.configure(settings.extraction, stripe::SheetGeometry{{&tables_[0], &tables_[1]}});
     configured_ = geometry.ok;
     return geometry;
 }
@@ -144,8 +144,7 @@ StepResult FrameLoop::step() {
 
     const std::uint64_t t0 = board_.clock.now_us();
     board::FrameInfo info{};
-    image::ImageView view{};
-    const board::CameraStatus camera = board_.camera.frame_ready(info, view);
+    const board::CameraStatus camera = extraction_.acquire(board_.camera, info);
     if (camera == board::CameraStatus::NotReady) {
         return StepResult::Idle;
     }
@@ -174,11 +173,12 @@ StepResult FrameLoop::step() {
     const std::uint64_t t1 = board_.clock.now_us();
     record_stage(Stage::Acquire, t0, t1, stage_us);
 
-    const stripe::FrameResult& result = extractor_.extract(view);
+    protocol::LineMode line_mode = protocol::LineMode::WholeFrame;
+    const stripe::FrameResult& result = extraction_.extract(line_mode);
     stall_if_injected(Stage::Extract, info.sequence);
     const std::uint64_t t2 = board_.clock.now_us();
     record_stage(Stage::Extract, t1, t2, stage_us);
-    board_.camera.release_frame();
+    extraction_.release(board_.camera);
     board_.link.service();
 
     if (result.status == stripe::FrameStatus::FrameMismatch) {
@@ -192,7 +192,7 @@ StepResult FrameLoop::step() {
         // and whose 3D fields are absent, so the host sees every exposure. Dropped (as
         // NotConfigured) only if the sink cannot take it.
         feature_check_.mark_missing();
-        const FrameReport report{info, result, false, {}, false, {}, stage_us};
+        const FrameReport report{info, result, false, {}, false, {}, stage_us, line_mode};
         if (sink_.emit(report)) {
             ++telemetry_.frames_emitted;
         } else {
@@ -219,7 +219,7 @@ StepResult FrameLoop::step() {
     const std::uint64_t t3 = board_.clock.now_us();
     record_stage(Stage::Features, t2, t3, stage_us);
 
-    const FrameReport report{info, result, checked, check, pose_present, pose, stage_us};
+    const FrameReport report{info, result, checked, check, pose_present, pose, stage_us, line_mode};
     const bool emitted = sink_.emit(report);
     stall_if_injected(Stage::Emit, info.sequence);
     const std::uint64_t t4 = board_.clock.now_us();

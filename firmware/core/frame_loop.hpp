@@ -11,10 +11,11 @@
 #include <span>
 
 #include "../board/board.hpp"
+#include "frame_extraction.hpp"
 #include "loop_settings.hpp"
 #include "slv/features/feature_check.hpp"
 #include "slv/features/pipe_pose.hpp"
-#include "slv/stripe/extractor.hpp"
+#include "slv/protocol/feature_packet.hpp"
 #include "telemetry.hpp"
 
 namespace slv::firmware {
@@ -31,6 +32,7 @@ struct FrameReport {
     bool pose_present;
     features::PipePoseResult pose;
     std::array<std::uint32_t, kStageCount> stage_us;  // this frame's stage times (Emit: so far 0)
+    protocol::LineMode line_mode = protocol::LineMode::WholeFrame;  // how the result was made
 };
 
 // Where a frame's output goes: the protocol's packet encoder plugs in here.
@@ -64,7 +66,8 @@ public:
     static constexpr std::size_t kTableBytes =
         triangulation::kCompactTableHeaderBytes + triangulation::kMaxCompactNodes * triangulation::kCompactNodeBytes;
 
-    FrameLoop(board::Board& board, FrameSink& sink, CommandInput* commands);
+    // `extraction`: whole frames (WholeFrameExtraction) or line streaming (LineExtraction).
+    FrameLoop(board::Board& board, FrameExtraction& extraction, FrameSink& sink, CommandInput* commands);
 
     // Validates the settings (the refusal names the field; the previous settings stay), reads both
     // tables from the board's storage and configures the extraction. The tables' state goes to
@@ -122,7 +125,7 @@ private:
     std::uint32_t stall_sequence_ = 0;
     std::uint32_t stall_us_ = 0;
     // The big members last; all zero bytes until used, so that a static loop stays in .bss.
-    stripe::StripeExtractor extractor_{};
+    FrameExtraction& extraction_;
     std::array<triangulation::CompactSheetTable, 2> tables_;
     std::array<std::uint8_t, kTableBytes> table_bytes_{};
 };

@@ -119,7 +119,7 @@ bool PacketSink::emit(const FrameReport& report) {
         const protocol::ExposureTime exposure{report.frame.exposure_start_us, report.frame.exposure_us};
         const protocol::FeaturePacket feature =
             protocol::make_feature_packet(report.frame.sequence, exposure, report.result, report.checked ? &report.check : nullptr,
-                                          report.pose_present ? &report.pose : nullptr);
+                                          report.pose_present ? &report.pose : nullptr, report.line_mode);
         const protocol::PayloadResult f = protocol::encode_feature_payload(feature, payload_);
         ok = f.status == protocol::PayloadStatus::Ok;
         counters_.encode_failures += ok ? 0u : 1u;

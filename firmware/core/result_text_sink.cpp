@@ -49,6 +49,11 @@ bool ResultTextSink::emit(const FrameReport& report) {
     text("status ");
     number(static_cast<int>(r.status));
     end_line();
+    if (report.line_mode != protocol::LineMode::WholeFrame) {  // line streaming only: whole frames print as before
+        text("line_mode ");
+        number(static_cast<int>(report.line_mode));
+        end_line();
+    }
     text("eq2 max_row ");
     number(r.max_sum_row);
     text(" roi ");

@@ -8,6 +8,18 @@ add_custom_command(TARGET slv_firmware_qemu POST_BUILD
           -P ${PROJECT_SOURCE_DIR}/cmake/CheckNoHeapNoThrow.cmake
   VERBATIM)
 
+# slv_firmware_qemu_line: the same firmware in line streaming (firmware/core/frame_extraction.hpp,
+# LineExtraction): rows from the camera as they come, no frame buffer at all, and none of the
+# whole-frame extraction's memory.
+add_executable(slv_firmware_qemu_line main.cpp)
+target_compile_definitions(slv_firmware_qemu_line PRIVATE SLV_LINE_STREAMING=1)
+target_link_libraries(slv_firmware_qemu_line PRIVATE slv_board_mps2_port slv_firmware_core slv_shared slv_board_image
+                                                     slv_warnings slv_embedded_rules)
+add_custom_command(TARGET slv_firmware_qemu_line POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -DNM=${SLV_ARM_NM} -DELF=$<TARGET_FILE:slv_firmware_qemu_line>
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckNoHeapNoThrow.cmake
+  VERBATIM)
+
 if(NOT SLV_BUILD_TESTS)
   return()
 endif()
@@ -16,6 +28,10 @@ add_test(NAME check_no_heap_no_throw_firmware_qemu
          COMMAND ${CMAKE_COMMAND} -DNM=${SLV_ARM_NM} -DELF=$<TARGET_FILE:slv_firmware_qemu>
                  -P ${PROJECT_SOURCE_DIR}/cmake/CheckNoHeapNoThrow.cmake)
 set_tests_properties(check_no_heap_no_throw_firmware_qemu PROPERTIES LABELS build-check)
+add_test(NAME check_no_heap_no_throw_firmware_qemu_line
+         COMMAND ${CMAKE_COMMAND} -DNM=${SLV_ARM_NM} -DELF=$<TARGET_FILE:slv_firmware_qemu_line>
+                 -P ${PROJECT_SOURCE_DIR}/cmake/CheckNoHeapNoThrow.cmake)
+set_tests_properties(check_no_heap_no_throw_firmware_qemu_line PROPERTIES LABELS build-check)
 
 # The image's tests under QEMU (tests/*.sh; each names what it checks). -icount shift=1: the
 # guest's clock advances 2 ns per instruction, so that times and overruns are deterministic.
@@ -36,6 +52,8 @@ slv_add_firmware_test(firmware_camera_storage_m7 camera_storage.sh)
 slv_add_firmware_test(firmware_stream_m7 stream.sh)
 slv_add_firmware_test(firmware_commands_m7 commands.sh)
 slv_add_firmware_test(firmware_commands_streaming_m7 commands_streaming.sh)
+slv_add_firmware_test(firmware_line_streaming_m7 line_streaming.sh)
+set_property(TEST firmware_line_streaming_m7 APPEND PROPERTY ENVIRONMENT SLV_FIRMWARE_LINE_ELF=$<TARGET_FILE:slv_firmware_qemu_line>)
 
 # End to end: needs the host-release build's slv-sim and slv_e2e_device_stream (test-all.sh builds
 # every preset before it tests any); skipped (77) when they are not there.

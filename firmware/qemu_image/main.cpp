@@ -40,8 +40,13 @@
 namespace mps2 = slv::board::mps2;
 using slv::firmware::Stage;
 
+#if SLV_LINE_STREAMING
+// Line streaming (slv_firmware_qemu_line): no frame buffer at all; the camera hands out rows.
+static constexpr std::uint8_t* slv_frame_buffer = nullptr;
+#else
 // The camera's frame buffer in external RAM (NOLOAD: nothing loads or zeroes it).
 [[gnu::section(".ext_ram.frame")]] alignas(32) std::uint8_t slv_frame_buffer[slv::image::kMaxHeight * slv::image::kMaxWidth];
+#endif
 
 namespace {
 
@@ -69,7 +74,14 @@ slv::firmware::ResultTextSink text_sink{uart};
 slv::firmware::PacketSink packet_sink{uart, mps2::timer_clock()};
 ModeSink sink;
 ModeCommands commands;
-slv::firmware::FrameLoop loop{board, sink, &commands};
+#if SLV_LINE_STREAMING
+slv::firmware::LineStreamingState line_state;
+slv::firmware::LineExtraction extraction{line_state};
+#else
+slv::stripe::StripeExtractor extractor;
+slv::firmware::WholeFrameExtraction extraction{extractor};
+#endif
+slv::firmware::FrameLoop loop{board, extraction, sink, &commands};
 slv::firmware::CommandLink command_link{loop, packet_sink, mps2::timer_clock()};
 
 // ---- stderr text (semihosting), no C library
@@ -532,6 +544,7 @@ int time_base() {
     return backwards == 0 && periods >= 100 && interrupts >= periods / 2 && worst_error_us <= 2 ? 0 : 1;
 }
 
+#if !SLV_LINE_STREAMING
 int camera_check(const char* frame_path, const char* bad_path, const char* table_path, const char* copy_path) {
     int failures = 0;
     const char* paths[3] = {frame_path, frame_path, bad_path};
@@ -592,6 +605,7 @@ int camera_check(const char* frame_path, const char* bad_path, const char* table
     failures += read == slv::board::StorageStatus::Ok && written == slv::board::StorageStatus::Ok ? 0 : 1;
     return failures == 0 ? 0 : 1;
 }
+#endif
 
 }  // namespace
 
@@ -609,6 +623,8 @@ int main() {
     if (std::strcmp(mode, "uart-pattern") == 0 && argc == 3 && parse_number(args[2], n)) return uart_pattern(n);
     if (std::strcmp(mode, "uart-echo") == 0 && argc == 3 && parse_number(args[2], n)) return uart_echo(n);
     if (std::strcmp(mode, "time-base") == 0) return time_base();
+#if !SLV_LINE_STREAMING
     if (std::strcmp(mode, "camera-check") == 0 && argc == 6) return camera_check(args[2], args[3], args[4], args[5]);
+#endif
     return fail("unknown mode or arguments: ", mode);
 }

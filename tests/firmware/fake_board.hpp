@@ -29,7 +29,25 @@ public:
         return f.status;
     }
     void release_frame() override {}
-    board::CameraStatus row_ready(board::RowView&) override { return board::CameraStatus::EndOfStream; }
+    // The same frames row by row (line streaming); a frame whose status is not Ready is that
+    // status once, in place of its rows.
+    std::uint16_t row_next = 0;
+    board::CameraStatus row_ready(board::RowView& row) override {
+        if (next >= frames.size()) return board::CameraStatus::EndOfStream;
+        const ScriptedFrame& f = frames[next];
+        row.frame = board::FrameInfo{f.sequence, 0, 0, f.view.width, f.view.height};
+        if (f.status != board::CameraStatus::Ready) {
+            ++next;
+            return f.status;
+        }
+        row.v = row_next;
+        row.pixels = f.view.row(row_next);
+        if (++row_next == f.view.height) {
+            row_next = 0;
+            ++next;
+        }
+        return board::CameraStatus::Ready;
+    }
 };
 
 class FakeLink final : public board::Link {

@@ -31,9 +31,11 @@ public:
     std::vector<bool> pose_present;
     std::vector<std::uint32_t> sequences;
     std::vector<slv::stripe::FrameStatus> statuses;
+    std::vector<slv::protocol::LineMode> modes;
     bool emit(const slv::firmware::FrameReport& report) override {
         if (refuse) return false;
         statuses.push_back(report.result.status);
+        modes.push_back(report.line_mode);
         results.push_back(test::golden::format_result(report.result, report.frame.width));
         pose_present.push_back(report.pose_present);
         sequences.push_back(report.frame.sequence);
@@ -56,7 +58,9 @@ struct Rig {
     board::Board board{camera, link, clock, storage, watchdog};
     RecordingSink sink;
     RecordingCommands commands;
-    std::unique_ptr<firmware::FrameLoop> loop = std::make_unique<firmware::FrameLoop>(board, sink, &commands);
+    std::unique_ptr<stripe::StripeExtractor> extractor = std::make_unique<stripe::StripeExtractor>();
+    std::unique_ptr<firmware::WholeFrameExtraction> extraction = std::make_unique<firmware::WholeFrameExtraction>(*extractor);
+    std::unique_ptr<firmware::FrameLoop> loop = std::make_unique<firmware::FrameLoop>(board, *extraction, sink, &commands);
 };
 
 void run_to_end(Rig& rig) {
@@ -233,4 +237,49 @@ TEST_CASE("received link bytes go to the command input", "[firmware]") {
     CHECK(rig.loop->step() == firmware::StepResult::EndOfStream);
     CHECK(rig.commands.bytes == sent);
     CHECK(rig.loop->telemetry().link_bytes_in == 200);
+}
+
+TEST_CASE("line streaming through the loop: two frames acquire, the rest are tracked, a jump is lost and acquired again",
+          "[firmware][line]") {
+    FakeCamera camera;
+    FakeLink link;
+    SteppingClock clock;
+    BytesStorage storage;
+    CountingWatchdog watchdog;
+    board::Board board{camera, link, clock, storage, watchdog};
+    RecordingSink sink;
+    auto state = std::make_unique<firmware::LineStreamingState>();
+    auto extraction = std::make_unique<firmware::LineExtraction>(*state);
+    auto loop = std::make_unique<firmware::FrameLoop>(board, *extraction, sink, nullptr);
+    GoldenInput in = read_golden_input("straight_pipe_noisy");
+    storage.tables[0] = in.tables[0];
+    storage.tables[1] = in.tables[1];
+    REQUIRE(loop->configure(in.settings).ok);
+    // The frame moved down 20 rows: out of the 32-row windows.
+    std::vector<std::uint8_t> moved(in.frame.pixels.size(), in.frame.pixels[0]);
+    const std::size_t w = in.frame.width;
+    std::copy(in.frame.pixels.begin(), in.frame.pixels.end() - static_cast<std::ptrdiff_t>(20 * w),
+              moved.begin() + static_cast<std::ptrdiff_t>(20 * w));
+    const image::ImageView jumped{moved.data(), in.frame.width, in.frame.height, in.frame.width};
+    const image::ImageView still = in.frame.view();
+    using board::CameraStatus;
+    camera.frames = {{CameraStatus::Ready, 1, still}, {CameraStatus::Ready, 2, still}, {CameraStatus::Ready, 3, still},
+                     {CameraStatus::Error, 4, still}, {CameraStatus::Ready, 5, still}, {CameraStatus::Ready, 6, jumped},
+                     {CameraStatus::Ready, 7, still}, {CameraStatus::Ready, 8, still}, {CameraStatus::Ready, 9, still}};
+    int steps = 0;
+    while (loop->step() != firmware::StepResult::EndOfStream && ++steps < 100) {
+    }
+    using protocol::LineMode;
+    CHECK(sink.modes == std::vector<LineMode>{LineMode::Acquiring, LineMode::Acquiring, LineMode::Tracked, LineMode::Tracked,
+                                              LineMode::Lost, LineMode::Acquiring, LineMode::Acquiring, LineMode::Tracked});
+    CHECK(sink.sequences == std::vector<std::uint32_t>{1, 2, 3, 5, 6, 7, 8, 9});
+    // Tracked frames: the whole frame's status and eq. 5's pose; the others no stripes.
+    for (std::size_t i = 0; i < sink.modes.size(); ++i) {
+        INFO("frame " << sink.sequences[i]);
+        const bool tracked = sink.modes[i] == LineMode::Tracked;
+        CHECK(sink.statuses[i] == (tracked ? stripe::FrameStatus::FeaturesFound : stripe::FrameStatus::NoStripe));
+        CHECK(sink.pose_present[i] == tracked);
+    }
+    CHECK(loop->telemetry().dropped[static_cast<std::size_t>(firmware::DropReason::CameraError)] == 1);
+    CHECK(extraction->phase() == firmware::LineExtraction::Phase::Track);
 }

@@ -47,7 +47,9 @@ struct Rig {
         firmware::CommandInput* target = nullptr;
         void receive(std::span<const std::uint8_t> b) override { target->receive(b); }
     } commands;
-    std::unique_ptr<firmware::FrameLoop> loop = std::make_unique<firmware::FrameLoop>(board, *sink, &commands);
+    std::unique_ptr<stripe::StripeExtractor> extractor = std::make_unique<stripe::StripeExtractor>();
+    std::unique_ptr<firmware::WholeFrameExtraction> extraction = std::make_unique<firmware::WholeFrameExtraction>(*extractor);
+    std::unique_ptr<firmware::FrameLoop> loop = std::make_unique<firmware::FrameLoop>(board, *extraction, *sink, &commands);
     std::unique_ptr<firmware::CommandLink> command_link = std::make_unique<firmware::CommandLink>(*loop, *sink, clock);
     Rig() {
         commands.target = command_link.get();

@@ -13,6 +13,12 @@ using namespace slv::stripe;
 
 namespace {
 
+// finish()'s working memory (large: not on the stack).
+WindowScratch& scratch() {
+    static auto memory = std::make_unique<WindowScratch>();
+    return *memory;
+}
+
 struct Streamed {
     WindowStatus begun = WindowStatus::NotStarted;
     WindowStatus finished = WindowStatus::NotStarted;
@@ -25,7 +31,7 @@ Streamed stream(WindowedCentres& windows, const image::ImageView& frame, const s
     Streamed s;
     s.begun = windows.begin(tops, frame.width, frame.height);
     for (std::uint16_t v = 0; v < frame.height; ++v) windows.add_row(v, frame.row(v));
-    s.finished = windows.finish(settings, out, s.counts);
+    s.finished = windows.finish(settings, scratch(), out, s.counts);
     return s;
 }
 
@@ -118,7 +124,7 @@ TEST_CASE("windowed centres: missed rows, an early finish and bad sizes are repo
     auto out = std::make_unique<ColumnCentres>();
     frame->paint(60);
     WindowCounts counts;
-    CHECK(windows->finish(synthetic_settings(), *out, counts) == WindowStatus::NotStarted);
+    CHECK(windows->finish(synthetic_settings(), scratch(), *out, counts) == WindowStatus::NotStarted);
     const auto tops = tops_around(60);
     const image::ImageView view = frame->view();
     REQUIRE(windows->begin(tops, view.width, view.height) == WindowStatus::Ok);
@@ -127,13 +133,13 @@ TEST_CASE("windowed centres: missed rows, an early finish and bad sizes are repo
         const WindowStatus st = windows->add_row(v, view.row(v));
         CHECK(st == (v == 71 ? WindowStatus::RowSkipped : WindowStatus::Ok));
     }
-    CHECK(windows->finish(synthetic_settings(), *out, counts) == WindowStatus::RowSkipped);
+    CHECK(windows->finish(synthetic_settings(), scratch(), *out, counts) == WindowStatus::RowSkipped);
     CHECK(counts.valid == 0);
     CHECK(out->state[100] == ColumnState::Empty);
     // The next frame starts clean; one that ends early says so.
     REQUIRE(windows->begin(tops, view.width, view.height) == WindowStatus::Ok);
     for (std::uint16_t v = 0; v < 80; ++v) CHECK(windows->add_row(v, view.row(v)) == WindowStatus::Ok);
-    CHECK(windows->finish(synthetic_settings(), *out, counts) == WindowStatus::RowsMissing);
+    CHECK(windows->finish(synthetic_settings(), scratch(), *out, counts) == WindowStatus::RowsMissing);
     CHECK(windows->begin(tops, view.width, kWindowRows - 1) == WindowStatus::BadGeometry);
     CHECK(windows->begin(tops, image::kMaxWidth + 1, view.height) == WindowStatus::BadGeometry);
     CHECK(windows->add_row(0, view.row(0)) == WindowStatus::NotStarted);
@@ -199,7 +205,7 @@ TEST_CASE("windowed centres on the golden frames: windows around the whole-frame
             WindowCounts counts;
             REQUIRE(windows->begin(tops, frame.width, frame.height) == WindowStatus::Ok);
             for (std::uint16_t v = 0; v < frame.height; ++v) REQUIRE(windows->add_row(v, frame.view().row(v)) == WindowStatus::Ok);
-            REQUIRE(windows->finish(cs, *out, counts) == WindowStatus::Ok);
+            REQUIRE(windows->finish(cs, scratch(), *out, counts) == WindowStatus::Ok);
             CHECK(counts.windows == columns);
             long same = 0;
             for (std::uint16_t u = 0; u < frame.width; ++u) {

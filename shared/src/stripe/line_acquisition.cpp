@@ -102,25 +102,24 @@ AcquireStatus LineAcquisition::finish_rows(const DepthHint& hint) {
     if (skipped_ || next_row_ != height_) return AcquireStatus::RowsIncomplete;
     const ExtractionSettings& s = extractor_->settings();
     // As StripeExtractor::extract, up to the attribution.
-    rows_result_ = FrameResult{};
+    rows_ = RowFindings{};
     const StripeRoi roi = find_stripe_roi(row_sums_.data(), height_, s.roi_half_width);
-    rows_result_.max_sum_row = roi.max_sum_row;
-    rows_result_.roi_top = roi.rows.top;
-    rows_result_.roi_bottom = roi.rows.bottom;
+    rows_.max_sum_row = roi.max_sum_row;
+    rows_.roi_top = roi.rows.top;
+    rows_.roi_bottom = roi.rows.bottom;
     second_difference(row_sums_.data(), height_, roi.rows, s.diff_half_width, second_difference_.data());
     // -T = 2n (s(i) - mean of its 2n neighbours) >= 2n * min_peak_excess; < 2^6 * 2^19 = 2^25.
     const auto min_depth = static_cast<std::int32_t>(2U * s.diff_half_width * s.min_peak_excess);
     std::array<RowPeak, kMaxRowPeaks> peaks{};
-    rows_result_.peak_count =
-        find_row_peaks(second_difference_.data(), roi.rows, min_depth, s.min_peak_separation, peaks.data(), kMaxRowPeaks);
-    for (std::uint8_t i = 0; i < rows_result_.peak_count; ++i) rows_result_.peak_rows[i] = peaks[i].row;
+    rows_.peak_count = find_row_peaks(second_difference_.data(), roi.rows, min_depth, s.min_peak_separation, peaks.data(), kMaxRowPeaks);
+    for (std::uint8_t i = 0; i < rows_.peak_count; ++i) rows_.peak_rows[i] = peaks[i].row;
     const PeakFootprints no_footprints{};  // not valid: the attribution does without them
     const PeakAttribution attribution =
-        attribute_peaks(peaks.data(), rows_result_.peak_count, no_footprints, s, extractor_->geometry(), hint, nullptr);
-    rows_result_.attribution = attribution.status;
-    rows_result_.peak_laser = attribution.laser_of_peak;
-    rows_result_.unattributed_peaks = attribution.unattributed_peaks;
-    rows_result_.contested_peaks = attribution.contested_peaks;
+        attribute_peaks(peaks.data(), rows_.peak_count, no_footprints, s, extractor_->geometry(), hint, nullptr);
+    rows_.attribution = attribution.status;
+    rows_.peak_laser = attribution.laser_of_peak;
+    rows_.unattributed_peaks = attribution.unattributed_peaks;
+    rows_.contested_peaks = attribution.contested_peaks;
     regions_ = attribution.regions;
     if (!trackable_attribution(attribution)) return AcquireStatus::NoStripes;
     stage_ = Stage::RowsDone;
@@ -160,7 +159,16 @@ AcquireStatus LineAcquisition::finish_columns(FrameResult& seed) {
     stage_ = Stage::Idle;
     if (skipped_ || next_row_ != height_) return AcquireStatus::RowsIncomplete;
     const ExtractionSettings& s = extractor_->settings();
-    seed = rows_result_;
+    seed = FrameResult{};
+    seed.max_sum_row = rows_.max_sum_row;
+    seed.roi_top = rows_.roi_top;
+    seed.roi_bottom = rows_.roi_bottom;
+    seed.peak_count = rows_.peak_count;
+    seed.peak_rows = rows_.peak_rows;
+    seed.peak_laser = rows_.peak_laser;
+    seed.attribution = rows_.attribution;
+    seed.unattributed_peaks = rows_.unattributed_peaks;
+    seed.contested_peaks = rows_.contested_peaks;
     bool any = false;
     for (std::size_t laser = 0; laser < 2; ++laser) {
         const StripeRegion& region = regions_[laser];

@@ -59,7 +59,7 @@ void place_windows(const StripeProfile& profile, std::uint16_t width, std::uint1
 TrackStatus LineTracker::begin(const FrameResult& previous, const ExtractionSettings& settings) {
     begun_ = false;
     if (!TrackingExtractor::trackable(previous)) return TrackStatus::NotTrackable;
-    previous_ = previous;
+    previous_ = &previous;
     width_ = settings.image_width;
     for (std::size_t laser = 0; laser < 2; ++laser) {
         const StripeProfile& profile = previous.stripes[laser];
@@ -89,12 +89,13 @@ TrackStatus LineTracker::finish(TrackingExtractor& extractor, const FrameResult*
     if (!begun_) return TrackStatus::NotTrackable;
     begun_ = false;
     for (std::size_t laser = 0; laser < 2; ++laser) {
-        counts.previous_valid[laser] = previous_.stripes[laser].valid_columns;
-        if (windows_[laser].finish(centre_settings_[laser], centres_[laser], counts.lasers[laser]) != WindowStatus::Ok) {
+        counts.previous_valid[laser] = previous_->stripes[laser].valid_columns;
+        if (windows_[laser].finish(centre_settings_[laser], scratch_, centres_[laser], counts.lasers[laser]) != WindowStatus::Ok) {
             return TrackStatus::RowsIncomplete;
         }
     }
-    result = &extractor.extract_tracked(previous_, centres_[0], centres_[1], width_);
+    if (previous_ == &extractor.result()) return TrackStatus::NotTrackable;  // begin()'s rule: it would be rewritten
+    result = &extractor.extract_tracked(*previous_, centres_[0], centres_[1], width_);
     // Left the predicted rows: a sixteenth of a stripe's windows clipped, or under 3/4 of the
     // centres it had (counts <= 1280: products < 2^15).
     for (std::size_t laser = 0; laser < 2; ++laser) {

@@ -105,7 +105,7 @@ WindowStatus WindowedCentres::add_row(std::uint16_t v, const std::uint8_t* pixel
     return status;
 }
 
-void WindowedCentres::find_brightest() {
+void WindowedCentres::find_brightest(WindowScratch& scratch) const {
     const std::uint32_t stride = stride_;
 #if defined(__ARM_FEATURE_SIMD32)
     // Eight windows at a time, two words of each row (stride_ is whole pairs of words; padding
@@ -134,8 +134,8 @@ void WindowedCentres::find_brightest() {
         for (std::uint32_t lane = 0; lane < 8 && i + lane < count_; ++lane) {
             const std::uint32_t best = lane < 4 ? best_a : best_b;
             const std::uint32_t rows = lane < 4 ? rows_a : rows_b;
-            brightest_gray_[i + lane] = static_cast<std::uint8_t>(best >> (8 * (lane & 3U)));
-            brightest_row_[i + lane] = static_cast<std::uint16_t>((rows >> (8 * (lane & 3U))) & 0xFFU);
+            scratch.brightest_gray[i + lane] = static_cast<std::uint8_t>(best >> (8 * (lane & 3U)));
+            scratch.brightest_row[i + lane] = static_cast<std::uint16_t>((rows >> (8 * (lane & 3U))) & 0xFFU);
         }
     }
 #else
@@ -149,13 +149,13 @@ void WindowedCentres::find_brightest() {
                 row = static_cast<std::uint16_t>(k);
             }
         }
-        brightest_gray_[i] = gray;
-        brightest_row_[i] = row;
+        scratch.brightest_gray[i] = gray;
+        scratch.brightest_row[i] = row;
     }
 #endif
 }
 
-WindowStatus WindowedCentres::finish(const CentreSettings& settings, ColumnCentres& out, WindowCounts& counts) {
+WindowStatus WindowedCentres::finish(const CentreSettings& settings, WindowScratch& scratch, ColumnCentres& out, WindowCounts& counts) {
     counts = WindowCounts{};
     for (std::uint32_t u = 0; u < image::kMaxWidth; ++u) {
         out.state[u] = ColumnState::Empty;
@@ -170,24 +170,24 @@ WindowStatus WindowedCentres::finish(const CentreSettings& settings, ColumnCentr
     if (count_ == 0) return WindowStatus::Ok;
     // Each window's brightest pixel, the upper one on ties (column_centres' rule within a
     // component); none where nothing is above the threshold.
-    find_brightest();
+    find_brightest(scratch);
     for (std::uint32_t i = 0; i < count_; ++i) {
-        const std::uint8_t gray = brightest_gray_[i];
-        peaks_.best_key[i] = gray > settings.threshold ? gray : 0U;
-        peaks_.best_row[i] = brightest_row_[i];
-        window_centres_.state[i] = ColumnState::Empty;
-        window_centres_.v_q8[i] = 0;
-        window_centres_.peak[i] = 0;
+        const std::uint8_t gray = scratch.brightest_gray[i];
+        scratch.peaks.best_key[i] = gray > settings.threshold ? gray : 0U;
+        scratch.peaks.best_row[i] = scratch.brightest_row[i];
+        scratch.window_centres.state[i] = ColumnState::Empty;
+        scratch.window_centres.v_q8[i] = 0;
+        scratch.window_centres.peak[i] = 0;
     }
     const image::ImageView windows{pixels_.data(), count_, kWindowRows, stride_};
-    centres_at_peaks(windows, RowRange{0, kWindowRows - 1}, settings, peaks_, window_centres_);
+    centres_at_peaks(windows, RowRange{0, kWindowRows - 1}, settings, scratch.peaks, scratch.window_centres);
     for (std::uint32_t i = 0; i < count_; ++i) {
         const std::uint16_t u = column_[i];
-        const ColumnState state = window_centres_.state[i];
+        const ColumnState state = scratch.window_centres.state[i];
         out.state[u] = state;
-        out.peak[u] = window_centres_.peak[i];
+        out.peak[u] = scratch.window_centres.peak[i];
         // Rows from the window's top: + top * 256 (< 2^18) is the frame's row, Q23.8.
-        out.v_q8[u] = state == ColumnState::Valid ? window_centres_.v_q8[i] + (std::int32_t{top_[i]} << 8) : 0;
+        out.v_q8[u] = state == ColumnState::Valid ? scratch.window_centres.v_q8[i] + (std::int32_t{top_[i]} << 8) : 0;
         switch (state) {
             case ColumnState::Valid: ++counts.valid; break;
             case ColumnState::Clipped: ++counts.clipped; break;

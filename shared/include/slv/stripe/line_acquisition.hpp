@@ -13,6 +13,7 @@
 // Neither frame has a result of its own: the frame loop sends their feature packets without
 // features, flagged as acquiring.
 #include <array>
+#include <bit>
 #include <cstdint>
 
 #include "slv/stripe/otsu.hpp"
@@ -54,8 +55,19 @@ private:
     bool skipped_ = false;
     std::array<std::uint32_t, image::kMaxHeight> row_sums_{};  // < 1280 * 255 < 2^19 each
     std::array<std::int32_t, image::kMaxHeight> second_difference_{};
-    FrameResult rows_result_{};  // stage 1's peaks and attribution
-    std::array<StripeRegion, 2> regions_{};
+    // Stage 1's findings, as FrameResult holds them (the seed gets them).
+    struct RowFindings {
+        std::uint16_t max_sum_row = 0, roi_top = 0, roi_bottom = 0;
+        std::uint8_t peak_count = 0;
+        std::array<std::uint16_t, kMaxRowPeaks> peak_rows{};
+        std::array<std::int8_t, kMaxRowPeaks> peak_laser{};
+        Attribution attribution = Attribution::NoPeaks;
+        std::uint8_t unattributed_peaks = 0, contested_peaks = 0;
+    };
+    RowFindings rows_{};
+    // Zero bytes until finish_rows() (StripeRegion's defaults are not 0): a static one stays in .bss.
+    std::array<StripeRegion, 2> regions_ =
+        std::bit_cast<std::array<StripeRegion, 2>>(std::array<std::uint8_t, sizeof(std::array<StripeRegion, 2>)>{});
     std::array<Histogram, 2> histograms_{};  // counts < 2^21 (a region's rows, every 4th column)
     // Per laser and column: the brightest gray value so far and its row (low and high bytes apart,
     // so that four columns go in one word on the M7).

@@ -14,6 +14,7 @@
 // the previous frame had) is reported as Lost: its result is not to be used, and the next frame is
 // acquired again (whole-frame extraction, or the acquisition stages of the line image).
 #include <array>
+#include <bit>
 #include <cstdint>
 
 #include "slv/stripe/tracking_extractor.hpp"
@@ -38,7 +39,9 @@ class LineTracker {
 public:
     static constexpr std::uint16_t kEndColumns = 8;
 
-    // Starts a frame predicted from `previous` (a result of extract() or extract_tracked()).
+    // Starts a frame predicted from `previous` (a result of extract() or extract_tracked()), which
+    // must stay as it is until finish() and must not be the extractor's own result() (which
+    // finish() rewrites; copy it first).
     TrackStatus begin(const FrameResult& previous, const ExtractionSettings& settings);
     WindowStatus add_row(std::uint16_t v, const std::uint8_t* pixels);
     // The frame's result (extract_tracked on the windows' centres) and how the tracking went.
@@ -46,10 +49,13 @@ public:
 
 private:
     bool begun_ = false;
-    FrameResult previous_{};  // a copy: extract_tracked rewrites the extractor's own result
+    const FrameResult* previous_ = nullptr;
     std::uint16_t width_ = 0;
-    std::array<CentreSettings, 2> centre_settings_{};
+    // Zero bytes until begin() (CentreSettings' defaults are not 0): a static tracker stays in .bss.
+    std::array<CentreSettings, 2> centre_settings_ =
+        std::bit_cast<std::array<CentreSettings, 2>>(std::array<std::uint8_t, sizeof(std::array<CentreSettings, 2>)>{});
     std::array<WindowedCentres, 2> windows_{};
+    WindowScratch scratch_{};  // both lasers' windows finish in it, one after the other
     std::array<ColumnCentres, 2> centres_{};
     std::array<std::uint16_t, image::kMaxWidth> tops_{};
 };

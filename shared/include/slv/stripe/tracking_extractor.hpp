@@ -34,6 +34,13 @@ public:
     // A frame line streaming can track from: an attribution settled on one reading (not the
     // seabeds' lasers open, not crossing pipes, no region in two bands) and a stripe with centres.
     [[nodiscard]] static bool trackable(const FrameResult& previous);
+    // A frame without stripes of its own (line streaming's acquisition): the result cleared, with
+    // this status.
+    const FrameResult& no_stripes(FrameStatus status) {
+        result_ = FrameResult{};
+        result_.status = status;
+        return result_;
+    }
 
     [[nodiscard]] const FrameResult& result() const { return result_; }
     [[nodiscard]] const ExtractionSettings& settings() const { return settings_; }

@@ -40,6 +40,14 @@ struct WindowCounts {
     std::uint16_t empty = 0;  // nothing above the threshold in the window
 };
 
+// finish()'s working memory, which several WindowedCentres (one a laser) can share.
+struct WindowScratch {
+    std::array<std::uint8_t, image::kMaxWidth> brightest_gray{};  // per window: its brightest pixel
+    std::array<std::uint16_t, image::kMaxWidth> brightest_row{};  // and that pixel's row in the window
+    ColumnScratch peaks{};                                        // the same, as centres_at_peaks takes it
+    ColumnCentres window_centres{};                               // per window, rows counted from its top
+};
+
 class WindowedCentres {
 public:
     // Starts a frame: tops[u] is the first row of column u's window (kNoWindow: none). A window is
@@ -48,9 +56,11 @@ public:
     // Row v of the frame (`pixels`: width bytes). Rows come in order, 0 first.
     WindowStatus add_row(std::uint16_t v, const std::uint8_t* pixels);
     // The centres of the windows' columns (the others Empty) once the rows they need have come.
-    WindowStatus finish(const CentreSettings& settings, ColumnCentres& out, WindowCounts& counts);
+    WindowStatus finish(const CentreSettings& settings, WindowScratch& scratch, ColumnCentres& out, WindowCounts& counts);
 
 private:
+    void find_brightest(WindowScratch& scratch) const;
+
     bool started_ = false;
     bool skipped_ = false;
     std::uint16_t width_ = 0, height_ = 0;
@@ -73,15 +83,10 @@ private:
     std::uint16_t span_count_ = 0;
     std::array<Span, image::kMaxWidth> spans_{};
     std::array<std::uint16_t, image::kMaxHeight + 1> first_span_of_top_{};  // first span with top >= v
-    void find_brightest();
 
     // The windows side by side as one image, count_ wide and kWindowRows high: row k of window i
     // at k * stride_ + i. The centres are column_centres' (centres_at_peaks) on that image.
     std::array<std::uint8_t, image::kMaxWidth * kWindowRows> pixels_{};
-    std::array<std::uint8_t, image::kMaxWidth> brightest_gray_{};  // per window: its brightest pixel
-    std::array<std::uint16_t, image::kMaxWidth> brightest_row_{};  // and that pixel's row in the window
-    ColumnScratch peaks_{};           // per window: its brightest pixel's row
-    ColumnCentres window_centres_{};  // per window, rows counted from its top
 };
 
 }  // namespace slv::stripe
