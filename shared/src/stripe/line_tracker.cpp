@@ -16,32 +16,32 @@ const char* describe(TrackStatus status) {
 
 namespace {
 
-// The window tops for one laser's stripe (see the header): centred on its centres, gaps of up to
-// max_gap columns bridged by linear interpolation, the ends carried kEndColumns further.
+// The window tops for one laser's stripe (see the header). First each column's row: its centre's,
+// gaps of up to max_gap columns bridged by linear interpolation (or each side's row up to the
+// middle across a step), the ends carried kEndColumns further. Then the tops: a column keeps its
+// left neighbour's top while its row stays 10-21 rows below it (10 rows of margin on either side
+// of the centre in a 32-row window), else takes row - 14 rounded down to 4 rows. Neighbouring
+// columns then share a top over long runs, and the rows go into the windows in long spans
+// (WindowedCentres::add_row): with every column's own top, noisy centres cut the spans short
+// (773 k M7 instructions a frame in add_row on no_pipe_snow, 516 k with exact tops on reference_pb).
 void place_windows(const StripeProfile& profile, std::uint16_t width, std::uint16_t max_gap,
                    std::array<std::uint16_t, image::kMaxWidth>& tops) {
     for (std::uint16_t u = 0; u < width; ++u) tops[u] = kNoWindow;
-    // The centre 14-17 rows below the window's top: tops on multiples of 4 rows, so that
-    // neighbouring columns share one and the rows go into the windows in long spans
-    // (WindowedCentres::add_row: 516 k M7 instructions a frame with exact tops, on reference_pb).
-    const auto top_of = [](std::int32_t row) {
-        const std::int32_t top = row - 14;
-        return static_cast<std::uint16_t>(top < 0 ? 0 : (top & ~3));
-    };
+    const auto row_of = [&](int u) { return static_cast<std::uint16_t>(profile.centre_v_q8[static_cast<std::size_t>(u)] >> 8); };
     int last = -1;  // the last column with a centre
     int first = -1;
     for (int u = 0; u < width; ++u) {
         if (profile.column_class[static_cast<std::size_t>(u)] == ColumnClass::None) continue;
-        const std::int32_t row = profile.centre_v_q8[static_cast<std::size_t>(u)] >> 8;
-        tops[static_cast<std::size_t>(u)] = top_of(row);
+        const std::int32_t row = row_of(u);
+        tops[static_cast<std::size_t>(u)] = static_cast<std::uint16_t>(row);
         if (last >= 0 && u - last > 1 && u - last - 1 <= max_gap) {
-            const std::int32_t row0 = profile.centre_v_q8[static_cast<std::size_t>(last)] >> 8;
+            const std::int32_t row0 = row_of(last);
             // Across a step (a pipe's end, where the stripe jumps to the seabed) each side's row
             // is carried to the middle: a window between the two would hold neither.
             const bool step = row - row0 > kWindowRows / 4 || row0 - row > kWindowRows / 4;
             for (int k = last + 1; k < u; ++k) {  // rows < 2^10, gaps < 2^8: products < 2^18
                 const std::int32_t r = step ? (2 * (k - last) <= u - last ? row0 : row) : row0 + (row - row0) * (k - last) / (u - last);
-                tops[static_cast<std::size_t>(k)] = top_of(r);
+                tops[static_cast<std::size_t>(k)] = static_cast<std::uint16_t>(r);
             }
         }
         first = first < 0 ? u : first;
@@ -51,6 +51,20 @@ void place_windows(const StripeProfile& profile, std::uint16_t width, std::uint1
     for (int k = 1; k <= LineTracker::kEndColumns; ++k) {
         if (first - k >= 0) tops[static_cast<std::size_t>(first - k)] = tops[static_cast<std::size_t>(first)];
         if (last + k < width) tops[static_cast<std::size_t>(last + k)] = tops[static_cast<std::size_t>(last)];
+    }
+    // Rows to tops, in place.
+    std::int32_t top = -1;  // the left neighbour's top (-1: no window there)
+    for (std::uint16_t u = 0; u < width; ++u) {
+        if (tops[u] == kNoWindow) {
+            top = -1;
+            continue;
+        }
+        const std::int32_t row = tops[u];
+        if (top < 0 || row < top + 10 || row > top + 21) {
+            const std::int32_t t = row - 14;
+            top = t < 0 ? 0 : (t & ~3);
+        }
+        tops[u] = static_cast<std::uint16_t>(top);
     }
 }
 
