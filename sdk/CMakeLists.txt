@@ -1,7 +1,8 @@
 # The host SDK (README's sdk/ row): calibration, recordings, extraction set up from a calibration,
 # triangulation, navigation (DVL, poses), reconstruction, point clouds, the device clock, the
-# decoder of the device's stream, eq. 5 in double precision. Installed
-# as slv::sdk (cmake/SlvPackage.cmake); its sources are listed by name.
+# decoder of the device's stream, eq. 5 in double precision, the serial and TCP transports and the
+# one source interface (live and replay). Installed as slv::sdk (cmake/SlvPackage.cmake); its
+# sources are listed by name.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
@@ -44,12 +45,20 @@ add_library(slv_sdk STATIC
   src/recording/recording_reader.cpp
   src/recording/recording_writer.cpp
   src/recording/records.cpp
+  src/source/live_source.cpp
+  src/source/open.cpp
+  src/source/recording_source.cpp
+  src/source/source.cpp
+  src/source/source_uri.cpp
   src/triangulation/compact_table_builder.cpp
   src/triangulation/exact_sheet_model.cpp
   src/triangulation/laser_sheet.cpp
   src/triangulation/planar_sheet_model.cpp
   src/triangulation/sensor_triangulator.cpp
-  src/triangulation/sheet_lookup_table.cpp)
+  src/triangulation/sheet_lookup_table.cpp
+  src/transport/byte_link.cpp
+  src/transport/serial_link.cpp
+  src/transport/tcp_link.cpp)
 add_library(slv::sdk ALIAS slv_sdk)
 set_target_properties(slv_sdk PROPERTIES EXPORT_NAME sdk)
 target_include_directories(slv_sdk PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
