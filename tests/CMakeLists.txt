@@ -52,6 +52,9 @@ if(NOT SLV_DEVICE_BUILD)
   target_include_directories(slv_host_tests SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_link_libraries(slv_host_tests PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES})
 
+  # The transports and the one source interface (tests/source/).
+  add_subdirectory(source)
+
   # The simulator's own checks (tests/simulator/).
   add_subdirectory(simulator)
 
