@@ -35,11 +35,13 @@ std::unique_ptr<Source> open(std::string_view uri, const OpenOptions& options) {
     switch (u.scheme) {
         case UriScheme::Serial: {
             const transport::SerialOptions serial{u.path, u.baud};
-            return open_live(std::string(uri), [serial] { return transport::open_serial(serial); }, options.live);
+            return open_live(
+                std::string(uri), [serial] { return transport::open_serial(serial); }, options.live);
         }
         case UriScheme::Tcp: {
             const transport::TcpOptions tcp{u.host, u.port, options.live.connect_timeout};
-            return open_live(std::string(uri), [tcp] { return transport::open_tcp(tcp); }, options.live);
+            return open_live(
+                std::string(uri), [tcp] { return transport::open_tcp(tcp); }, options.live);
         }
         case UriScheme::Usb:
             // The seam for the USB transport (docs/usb.md): a Connector that opens the sensor with
@@ -47,9 +49,7 @@ std::unique_ptr<Source> open(std::string_view uri, const OpenOptions& options) {
             throw OpenError(OpenProblem::UsbNotBuiltIn,
                             "source \"" + std::string(uri) +
                                 "\": USB transport not built in this source yet; use serial:// or tcp:// (or a recording) meanwhile");
-        case UriScheme::Recording:
-            try {
-                return std::make_unique<RecordingSource>(u.path, options.replay, std::string(uri));
+        case UriScheme::Recording: try { return std::make_unique<RecordingSource>(u.path, options.replay, std::string(uri));
             } catch (const std::invalid_argument& e) {
                 throw OpenError(OpenProblem::BadUri, e.what());
             } catch (const std::runtime_error& e) {

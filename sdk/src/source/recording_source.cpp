@@ -13,9 +13,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using recording::RecordType;
 
-bool is_item(const recording::Record& r) {
-    return r.is(RecordType::Frame) || r.is(RecordType::DvlLine) || r.is(RecordType::ImuSample);
-}
+bool is_item(const recording::Record& r) { return r.is(RecordType::Frame) || r.is(RecordType::DvlLine) || r.is(RecordType::ImuSample); }
 
 Item to_item(const recording::Record& r) {
     if (r.is(RecordType::Frame)) return Item{r.timestamp_us, recording::decode_frame(r)};
@@ -134,7 +132,8 @@ NextResult RecordingSource::next_item(std::chrono::milliseconds timeout) {
         }
         // An earlier timestamp than one delivered is not waited for (time does not run back).
         const std::int64_t t = std::max(front.time_us, latest_time_us_);
-        const auto offset = std::chrono::microseconds(static_cast<std::int64_t>(std::llround(double(t - anchor_time_us_) / options_.speed)));
+        const auto offset =
+            std::chrono::microseconds(static_cast<std::int64_t>(std::llround(double(t - anchor_time_us_) / options_.speed)));
         const Clock::time_point due = *anchor_ + std::chrono::duration_cast<Clock::duration>(offset);
         if (due > now) {
             if (due > now + timeout) {

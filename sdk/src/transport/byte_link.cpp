@@ -35,8 +35,7 @@ std::string error_text(int error_number) {
     return ::strerror_r(error_number, buffer.data(), buffer.size());  // GNU: returns the message
 }
 
-FdLink::FdLink(int fd, std::string name, std::string gone_advice)
-    : fd_(fd), name_(std::move(name)), gone_advice_(std::move(gone_advice)) {}
+FdLink::FdLink(int fd, std::string name, std::string gone_advice) : fd_(fd), name_(std::move(name)), gone_advice_(std::move(gone_advice)) {}
 
 FdLink::~FdLink() { close(); }
 
@@ -45,14 +44,12 @@ void FdLink::close() {
     fd_ = -1;
 }
 
-LinkResult FdLink::gone(const std::string& why) const {
-    return {LinkStatus::Gone, 0, name_ + ": " + why + "; " + gone_advice_};
-}
+LinkResult FdLink::gone(const std::string& why) const { return {LinkStatus::Gone, 0, name_ + ": " + why + "; " + gone_advice_}; }
 
 LinkResult FdLink::failure(int error_number, const char* doing) const {
     // EIO: a pseudo-terminal whose other side closed, a USB serial adapter pulled out.
-    if (error_number == EIO || error_number == ENODEV || error_number == ENXIO || error_number == ECONNRESET ||
-        error_number == EPIPE || error_number == ENOTCONN || error_number == ESHUTDOWN) {
+    if (error_number == EIO || error_number == ENODEV || error_number == ENXIO || error_number == ECONNRESET || error_number == EPIPE ||
+        error_number == ENOTCONN || error_number == ESHUTDOWN) {
         return gone(std::string(doing) + " failed: " + error_text(error_number));
     }
     return {LinkStatus::IoError, 0, name_ + ": " + doing + " failed: " + error_text(error_number) + "; close and open the source again"};
@@ -117,7 +114,7 @@ LinkResult FdLink::write(std::span<const std::uint8_t> bytes, std::chrono::milli
             return r;
         }
         // send() with MSG_NOSIGNAL on sockets: a reset peer must not raise SIGPIPE.
-        struct stat st{};
+        struct stat st {};
         const bool socket = ::fstat(fd_, &st) == 0 && S_ISSOCK(st.st_mode);
         const ssize_t n = socket ? ::send(fd_, bytes.data() + done, bytes.size() - done, MSG_NOSIGNAL)
                                  : ::write(fd_, bytes.data() + done, bytes.size() - done);

@@ -21,14 +21,12 @@ struct BaudSpeed {
     std::uint32_t baud;
     speed_t speed;
 };
-constexpr std::array<BaudSpeed, 30> kSpeeds{{{50, B50},           {75, B75},           {110, B110},         {134, B134},
-                                             {150, B150},         {200, B200},         {300, B300},         {600, B600},
-                                             {1200, B1200},       {1800, B1800},       {2400, B2400},       {4800, B4800},
-                                             {9600, B9600},       {19200, B19200},     {38400, B38400},     {57600, B57600},
-                                             {115200, B115200},   {230400, B230400},   {460800, B460800},   {500000, B500000},
-                                             {576000, B576000},   {921600, B921600},   {1000000, B1000000}, {1152000, B1152000},
-                                             {1500000, B1500000}, {2000000, B2000000}, {2500000, B2500000}, {3000000, B3000000},
-                                             {3500000, B3500000}, {4000000, B4000000}}};
+constexpr std::array<BaudSpeed, 30> kSpeeds{
+    {{50, B50},           {75, B75},           {110, B110},         {134, B134},         {150, B150},         {200, B200},
+     {300, B300},         {600, B600},         {1200, B1200},       {1800, B1800},       {2400, B2400},       {4800, B4800},
+     {9600, B9600},       {19200, B19200},     {38400, B38400},     {57600, B57600},     {115200, B115200},   {230400, B230400},
+     {460800, B460800},   {500000, B500000},   {576000, B576000},   {921600, B921600},   {1000000, B1000000}, {1152000, B1152000},
+     {1500000, B1500000}, {2000000, B2000000}, {2500000, B2500000}, {3000000, B3000000}, {3500000, B3500000}, {4000000, B4000000}}};
 
 const BaudSpeed* find_speed(std::uint32_t baud) {
     for (const BaudSpeed& s : kSpeeds) {
@@ -49,8 +47,7 @@ LinkOpen open_failure(int error_number, const std::string& path) {
         case EPERM:
             return refused(LinkStatus::PermissionDenied,
                            what + "; add the user to the port's group (usually dialout) or run with access to " + path);
-        case EBUSY:
-            return refused(LinkStatus::Busy, what + "; another program holds the port: close it (a terminal, ModemManager)");
+        case EBUSY: return refused(LinkStatus::Busy, what + "; another program holds the port: close it (a terminal, ModemManager)");
         default: return refused(LinkStatus::IoError, what);
     }
 }
@@ -95,8 +92,8 @@ LinkOpen open_serial(const SerialOptions& options) {
     tio.c_cc[VTIME] = 0;
     if (::cfsetispeed(&tio, speed->speed) != 0 || ::cfsetospeed(&tio, speed->speed) != 0 || ::tcsetattr(fd, TCSANOW, &tio) != 0) {
         const int error_number = errno;
-        return refused(LinkStatus::BadArgument, "serial port " + options.path + ": cannot set raw mode at " +
-                                                    std::to_string(options.baud) + " baud: " + detail::error_text(error_number));
+        return refused(LinkStatus::BadArgument, "serial port " + options.path + ": cannot set raw mode at " + std::to_string(options.baud) +
+                                                    " baud: " + detail::error_text(error_number));
     }
     if (::ioctl(fd, TIOCEXCL) != 0) {
         const int error_number = errno;

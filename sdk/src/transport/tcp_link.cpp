@@ -87,8 +87,9 @@ LinkOpen open_tcp(const TcpOptions& options) {
         return {nullptr, LinkStatus::PermissionDenied, "tcp " + where + ": " + detail::error_text(last_error) + "; check the firewall"};
     }
     if (last_error == ECONNREFUSED || last_error == ENETUNREACH || last_error == EHOSTUNREACH) {
-        return {nullptr, LinkStatus::NotFound,
-                "tcp " + where + ": " + detail::error_text(last_error) + "; check that the device (or QEMU) is running and serving that port"};
+        return {
+            nullptr, LinkStatus::NotFound,
+            "tcp " + where + ": " + detail::error_text(last_error) + "; check that the device (or QEMU) is running and serving that port"};
     }
     return {nullptr, LinkStatus::IoError, "tcp " + where + ": " + detail::error_text(last_error)};
 }

@@ -28,7 +28,7 @@ struct LiveOptions {
     std::chrono::milliseconds backoff_initial{50};    // first wait before reconnecting
     std::chrono::milliseconds backoff_max{2000};      // the wait doubles up to this
     std::chrono::milliseconds write_timeout{500};
-    bool request_device_info = true;  // send GetDeviceInfo on every connect
+    bool request_device_info = true;                  // send GetDeviceInfo on every connect
     std::chrono::milliseconds connect_timeout{2000};  // TCP
     std::function<std::int64_t()> clock;              // receive-time clock; empty: CLOCK_REALTIME
 };
@@ -36,7 +36,7 @@ struct LiveOptions {
 // How the live source counts its link's life (status()).
 struct LiveStatus {
     bool connected = false;
-    std::uint64_t connections = 0;       // successful connects, the first included
+    std::uint64_t connections = 0;  // successful connects, the first included
     std::uint64_t connect_failures = 0;
     std::uint64_t disconnects = 0;
     std::uint64_t bytes_received = 0;

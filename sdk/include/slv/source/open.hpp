@@ -13,17 +13,16 @@
 namespace slv::source {
 
 enum class OpenProblem {
-    BadUri,            // the address does not parse (the message names the part)
-    UsbNotBuiltIn,     // usb:// parses, but this build has no USB transport yet
-    LinkFailed,        // the first connection failed (link_status() says how: busy, permission, ...)
-    RecordingUnusable, // the recording cannot be read (missing, not a recording, newer format)
+    BadUri,             // the address does not parse (the message names the part)
+    UsbNotBuiltIn,      // usb:// parses, but this build has no USB transport yet
+    LinkFailed,         // the first connection failed (link_status() says how: busy, permission, ...)
+    RecordingUnusable,  // the recording cannot be read (missing, not a recording, newer format)
 };
 [[nodiscard]] const char* describe(OpenProblem problem);
 
 class OpenError : public std::runtime_error {
 public:
-    OpenError(OpenProblem problem, const std::string& message,
-              transport::LinkStatus link_status = transport::LinkStatus::Ok)
+    OpenError(OpenProblem problem, const std::string& message, transport::LinkStatus link_status = transport::LinkStatus::Ok)
         : std::runtime_error(message), problem_(problem), link_status_(link_status) {}
     [[nodiscard]] OpenProblem problem() const { return problem_; }
     [[nodiscard]] transport::LinkStatus link_status() const { return link_status_; }

@@ -19,7 +19,7 @@
 namespace slv::source {
 
 enum class Pacing {
-    RealTime,       // item k is delivered (t_k - t_first) / speed after the first
+    RealTime,  // item k is delivered (t_k - t_first) / speed after the first
     AsFastAsPossible,
 };
 [[nodiscard]] const char* describe(Pacing pacing);
@@ -68,10 +68,10 @@ private:
     std::vector<std::int64_t> times_;  // every item's timestamp, in file order
     std::unique_ptr<recording::RecordingReader> reader_;
     std::size_t damage_seen_ = 0;
-    std::deque<Item> pending_;         // damage events and the next item, read ahead
-    bool pending_is_item_ = false;     // pending_.back() is an item (not an event)
+    std::deque<Item> pending_;      // damage events and the next item, read ahead
+    bool pending_is_item_ = false;  // pending_.back() is an item (not an event)
     bool at_end_ = false;
-    std::uint64_t position_ = 0;       // items handed out
+    std::uint64_t position_ = 0;  // items handed out
     // Pacing: item with timestamp t is due at anchor_ + (t - anchor_time_us_) / speed.
     std::optional<std::chrono::steady_clock::time_point> anchor_;
     std::int64_t anchor_time_us_ = 0;

@@ -54,8 +54,8 @@ struct SourceInfo {
     std::string description;  // "recording survey.slvrec", "serial /dev/ttyUSB0 at 921600 baud"
     bool live = false;
     std::optional<calibration::SensorCalibration> calibration;  // a recording's metadata record
-    std::optional<protocol::DeviceInfo> device_info;           // a live device's GetDeviceInfo reply
-    std::string clock;                                         // which clock Item::time_us is on
+    std::optional<protocol::DeviceInfo> device_info;            // a live device's GetDeviceInfo reply
+    std::string clock;                                          // which clock Item::time_us is on
 };
 
 enum class NextStatus {
