@@ -120,6 +120,9 @@ if(SLV_DEVICE_BUILD)
   target_link_libraries(slv_firmware_core_tests_m7 PRIVATE slv_shared slv_catch_main_m7 slv_board_semihosted)
   slv_add_m7_test(firmware_core_tests_m7 slv_firmware_core_tests_m7)
 
+  # The firmware in QEMU as the SDK's live source over tcp:// (tests/source/).
+  add_subdirectory(source)
+
   # Instructions per frame on the target (scripts/m7-instructions-per-frame.sh; a benchmark, not a test).
   add_executable(slv_extract_instructions_m7 benchmarks/m7/extract_instructions.cpp)
   target_compile_definitions(slv_extract_instructions_m7 PRIVATE SLV_REFERENCE_DIR="${SLV_REFERENCE_DIR}")

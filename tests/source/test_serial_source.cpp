@@ -86,7 +86,12 @@ std::vector<std::uint8_t> device_info_request() {
 
 TEST_CASE("serial source over a pty: packets in = records out, garbage counted, the device info asked for", "[source][serial]") {
     Pty pty;
-    std::unique_ptr<source::Source> src = source::open("serial://" + pty.slave() + "?baud=921600");
+    std::vector<std::uint8_t> tapped;  // the raw stream as read (LiveOptions::on_bytes)
+    source::OpenOptions options;
+    options.live.on_bytes = [&](std::span<const std::uint8_t> bytes, std::int64_t) {
+        tapped.insert(tapped.end(), bytes.begin(), bytes.end());
+    };
+    std::unique_ptr<source::Source> src = source::open("serial://" + pty.slave() + "?baud=921600", options);
     REQUIRE(src->is_live());
     CHECK_THAT(src->info().description, Catch::Contains(pty.slave()) && Catch::Contains("921600 baud"));
     // The URI's baud reached the port (a pty's two sides share their termios).
@@ -125,6 +130,7 @@ TEST_CASE("serial source over a pty: packets in = records out, garbage counted, 
 
     const auto& status = dynamic_cast<source::LiveSource&>(*src).status();
     CHECK(status.bytes_received == stream.size());
+    CHECK(tapped == stream);
     CHECK(status.decoder.bytes_skipped == garbage);
     CHECK(status.decoder.features == 30);
     CHECK(status.connections == 1);

@@ -164,6 +164,7 @@ NextResult LiveSource::next_item(milliseconds timeout) {
         const std::int64_t at_us = now_us();
         if (r.ok()) {
             last_bytes_at_ = Clock::now();
+            if (options_.on_bytes) options_.on_bytes(std::span<const std::uint8_t>(buffer_).first(r.bytes), at_us);
             decoder_.feed(std::span(buffer_).first(r.bytes), at_us);
             take_records(at_us);
             std::lock_guard lock(mutex_);

@@ -13,6 +13,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,9 @@ struct LiveOptions {
     bool request_device_info = true;                  // send GetDeviceInfo on every connect
     std::chrono::milliseconds connect_timeout{2000};  // TCP
     std::function<std::int64_t()> clock;              // receive-time clock; empty: CLOCK_REALTIME
+    // Every byte as read, before decoding, with its receive time (a raw log of the stream); called
+    // on the thread that calls next().
+    std::function<void(std::span<const std::uint8_t>, std::int64_t)> on_bytes;
 };
 
 // How the live source counts its link's life (status()).
