@@ -278,3 +278,39 @@ TEST_CASE("replay: damage in the file is an event where it was found; bad option
     }
     CHECK_THAT(message, Catch::Contains("nothing.slvrec"));
 }
+
+TEST_CASE("replay: a frame record with a good CRC and a malformed payload is a Damage event, not a crash", "[source][replay]") {
+    test::TempDir dir("slv_replay");
+    {
+        recording::RecordingWriter writer(dir / "bad.slvrec");
+        writer.write_metadata(kStart, recording::RecordingMetadata{});
+        writer.write_frame(kStart, 2000, 0, 2, 2, std::vector<std::uint8_t>(4, 7));
+        const std::vector<std::uint8_t> short_payload{1, 2, 3};  // no frame header
+        writer.write_record(static_cast<std::uint16_t>(recording::RecordType::Frame), kStart + 1000, {short_payload});
+        writer.write_frame(kStart + 2000, 2000, 2, 2, 2, std::vector<std::uint8_t>(4, 9));
+        writer.finish();
+    }
+    source::RecordingSource src(dir / "bad.slvrec", {source::Pacing::AsFastAsPossible, 1.0});
+    CHECK(src.item_count() == 3);
+    const std::vector<Timed> items = drain(src);
+    REQUIRE(items.size() == 3);
+    CHECK(std::get<recording::FrameRecord>(items[0].item.value).frame_index == 0);
+    const auto* e = std::get_if<source::Event>(&items[1].item.value);
+    REQUIRE(e != nullptr);
+    CHECK(e->kind == source::EventKind::Damage);
+    CHECK(std::get<recording::FrameRecord>(items[2].item.value).frame_index == 2);
+    CHECK(src.position() == 3);
+}
+
+TEST_CASE("replay: a callback that throws ends the delivery, the program goes on", "[source][replay]") {
+    test::TempDir dir("slv_replay");
+    write_recording(dir / "survey.slvrec");
+    source::RecordingSource src(dir / "survey.slvrec", {source::Pacing::AsFastAsPossible, 1.0});
+    int calls = 0;
+    REQUIRE(src.start([&](const source::Item&) {
+        if (++calls == 2) throw std::runtime_error("the application's bug");
+    }));
+    src.wait();
+    CHECK(calls == 2);
+    CHECK_FALSE(src.started());
+}

@@ -112,8 +112,15 @@ void RecordingSource::read_ahead() {
         if (!r) {
             at_end_ = true;
         } else if (is_item(*r)) {
-            pending_.push_back(to_item(*r));
-            pending_is_item_ = true;
+            try {
+                pending_.push_back(to_item(*r));
+                pending_is_item_ = true;
+            } catch (const std::runtime_error& e) {
+                // Its CRC was good but its payload is malformed (a writer's bug): reported in its
+                // place, counted as delivered so that positions stay item indices.
+                pending_.push_back(Item{latest_time_us_, Event{EventKind::Damage, transport::LinkStatus::Ok, e.what()}});
+                ++position_;
+            }
         }
     }
 }

@@ -44,16 +44,21 @@ void Source::deliver(ItemCallback on_item) {
     // Short waits, so that stop() is noticed within 50 ms.
     constexpr std::chrono::milliseconds kPoll{50};
     delivery_id_ = std::this_thread::get_id();
-    while (!stop_requested_.load()) {
-        NextResult r = next_item(kPoll);
-        if (r.status == NextStatus::Item) {
-            on_item(*r.item);
-        } else if (r.status == NextStatus::End) {
-            Item end;
-            end.value = Event{EventKind::EndOfStream, transport::LinkStatus::Ok, "end of the recording"};
-            on_item(end);
-            break;
+    try {
+        while (!stop_requested_.load()) {
+            NextResult r = next_item(kPoll);
+            if (r.status == NextStatus::Item) {
+                on_item(*r.item);
+            } else if (r.status == NextStatus::End) {
+                Item end;
+                end.value = Event{EventKind::EndOfStream, transport::LinkStatus::Ok, "end of the recording"};
+                on_item(end);
+                break;
+            }
         }
+    } catch (...) {
+        // A callback that throws ends the delivery: an exception leaving this thread would end
+        // the program.
     }
     delivery_id_ = std::thread::id{};
     started_ = false;

@@ -88,7 +88,8 @@ public:
     // Callback form: one delivery thread, owned by the source, calls `on_item` for every item in
     // order (the same items next() would give), and once with an EndOfStream event when a
     // recording ends, after which the thread ends. The callback must not call next(); it may call
-    // stop(). Returns false if already started.
+    // stop(). A callback that throws ends the delivery (the exception goes nowhere else). Returns
+    // false if already started.
     bool start(ItemCallback on_item);
     // Stops the delivery thread and waits for it (unless called from the callback). Idempotent.
     void stop();
