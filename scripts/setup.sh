@@ -9,6 +9,9 @@ packages=(
   cmake ninja-build pkg-config g++
   catch2 libbenchmark-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libeigen3-dev
   libopencv-dev
+  # the SDK's USB transport (libusb bulk stream, hidapi control; docs/usb.md) and its emulated-device
+  # test (umockdev with GLib)
+  libusb-1.0-0-dev libhidapi-dev umockdev libumockdev-dev
   # the readers' fuzz targets (the fuzz preset): clang with libFuzzer and the sanitizer runtimes
   clang libclang-rt-14-dev
   # Cortex-M7 cross build (newlib with C++) and the emulated board

@@ -5,6 +5,10 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+# The USB transport (docs/usb.md): libusb for the bulk stream, hidapi's libusb backend for control.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SLV_LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
+pkg_check_modules(SLV_HIDAPI REQUIRED IMPORTED_TARGET hidapi-libusb)
 add_library(slv_sdk STATIC
   src/calibration/calibration_file.cpp
   src/calibration/extraction_settings.cpp
@@ -49,14 +53,19 @@ add_library(slv_sdk STATIC
   src/triangulation/laser_sheet.cpp
   src/triangulation/planar_sheet_model.cpp
   src/triangulation/sensor_triangulator.cpp
-  src/triangulation/sheet_lookup_table.cpp)
+  src/triangulation/sheet_lookup_table.cpp
+  src/transport/usb_hid_reports.cpp
+  src/transport/usb_sensor.cpp
+  src/transport/usb_stream_tracker.cpp)
 add_library(slv::sdk ALIAS slv_sdk)
 set_target_properties(slv_sdk PROPERTIES EXPORT_NAME sdk)
 target_include_directories(slv_sdk PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # Public: the installed headers include Eigen's and nlohmann's. Threads: the DVL TCP client's link
 # thread (nothing to link with glibc 2.34 and later, a static library's link dependency before).
+# libusb and hidapi: private (no public header includes theirs), but link dependencies of the
+# static library, so the installed config finds them again (slvConfig.cmake.in).
 # slv_warnings is build-only.
 target_link_libraries(slv_sdk PUBLIC slv_shared Eigen3::Eigen nlohmann_json::nlohmann_json
-                              PRIVATE Threads::Threads $<BUILD_INTERFACE:slv_warnings>)
+                              PRIVATE Threads::Threads PkgConfig::SLV_LIBUSB PkgConfig::SLV_HIDAPI $<BUILD_INTERFACE:slv_warnings>)
 # Recordings name the software that wrote them.
 target_compile_definitions(slv_sdk PRIVATE SLV_VERSION="${PROJECT_VERSION}")

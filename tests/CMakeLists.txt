@@ -58,6 +58,9 @@ if(NOT SLV_DEVICE_BUILD)
   # The command-line tools run with bad options and files (tests/cli/).
   add_subdirectory(cli)
 
+  # The USB transport against an emulated sensor under umockdev (tests/usb/).
+  add_subdirectory(usb)
+
   # The SDK installed and used by examples/ through find_package(slv) (tests/package/).
   add_subdirectory(package)
 
