@@ -325,6 +325,63 @@ TEST_CASE("usb: unplugged and replugged while streaming: both reported, streamin
     CHECK(expected[1] >= 90);
 }
 
+TEST_CASE("usb: a silent link, garbage in the stream and a command without reply are reported; the stream goes on", "[usb]") {
+    Testbed tb;
+    test::UsbSensorEmulator emulator(tb.bed, golden_config());
+    emulator.plug();
+    Seen seen;
+    UsbSensorOptions options;
+    options.silence_timeout = std::chrono::milliseconds(300);
+    options.command_timeout = std::chrono::milliseconds(200);
+    UsbSensor sensor(options, seen.callbacks());
+    sensor.start_streaming();
+    REQUIRE(seen.wait_for([&](Seen& s) { return s.frames.size() >= 20; }, std::chrono::seconds(5)));
+    CHECK(seen.events.empty());
+
+    // 100 bytes without a sync byte between two frames: skipped, counted, reported.
+    std::vector<std::uint8_t> garbage(100);
+    for (std::size_t i = 0; i < garbage.size(); ++i) garbage[i] = static_cast<std::uint8_t>(i * 7 % 160);
+    emulator.inject_garbage(garbage);
+    REQUIRE(seen.wait_for([&](Seen& s) { return s.count(UsbEventKind::Garbage) == 1; }, std::chrono::seconds(3)));
+    {
+        std::lock_guard l(seen.mutex);
+        CHECK(seen.events.back().count == 100);
+        CHECK(seen.events.back().message.find("100 bytes skipped") != std::string::npos);
+    }
+
+    emulator.set_stalled(true);
+    REQUIRE(seen.wait_for([&](Seen& s) { return s.count(UsbEventKind::LinkSilent) == 1; }, std::chrono::seconds(3)));
+    emulator.set_stalled(false);
+    const std::size_t frames_at_resume = seen.frames.size();
+    REQUIRE(seen.wait_for([&](Seen& s) { return s.frames.size() >= frames_at_resume + 20; }, std::chrono::seconds(5)));
+
+    emulator.set_commands_ignored(true);
+    const auto asked = Clock::now();
+    try {
+        (void)sensor.device_info();
+        FAIL("a command without reply must throw");
+    } catch (const UsbError& e) {
+        CHECK(e.code() == UsbErrorCode::Timeout);
+        CHECK(std::string(e.what()).find("no reply within 200 ms") != std::string::npos);
+    }
+    const double waited = std::chrono::duration<double>(Clock::now() - asked).count();
+    CHECK(waited >= 0.2);
+    CHECK(waited < 1.0);
+    emulator.set_commands_ignored(false);
+    const protocol::DeviceInfo info = sensor.device_info();
+    CHECK(std::string(info.serial, info.serial_length) == "SLV-EMU-0001");
+    sensor.stop_streaming();
+    sensor.close();
+
+    const std::vector<test::SentPacket> sent = emulator.sent();
+    std::lock_guard l(seen.mutex);
+    REQUIRE(seen.records.size() == sent.size());
+    for (std::size_t i = 0; i < sent.size(); ++i) check_record(sent[i], seen.records[i].first);
+    CHECK(sensor.counters().decoder.bytes_skipped == 100);
+    CHECK(sensor.counters().tracker.packets_lost == 0);
+    CHECK(seen.count(UsbEventKind::LinkSilent) == 1);
+}
+
 TEST_CASE("usb: not found, permission denied and busy are typed errors that say what to do", "[usb]") {
     Testbed tb;
     SECTION("no sensor on the bus") {

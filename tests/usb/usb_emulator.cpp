@@ -73,6 +73,7 @@ struct QueuedPacket {
     SentPacket packet;
     std::vector<std::uint8_t> frame;
     std::size_t taken = 0;
+    bool logged = true;  // false: injected garbage, not a packet
 };
 
 }  // namespace
@@ -105,6 +106,8 @@ struct UsbSensorEmulator::State {
     Clock::time_point boot = Clock::now();
     std::size_t commands = 0;
     std::size_t unknown_ioctls = 0;
+    bool stalled = false;
+    bool commands_ignored = false;
 
     std::string dev_node() const {
         char path[64];
@@ -179,6 +182,7 @@ struct UsbSensorEmulator::State {
 
     // Up to `capacity` stream bytes into `out`; packets handed out whole are logged as sent.
     int take_stream(std::uint8_t* out, int capacity) {
+        if (stalled) return 0;
         produce();
         int n = 0;
         while (n < capacity && !stream.empty()) {
@@ -188,7 +192,7 @@ struct UsbSensorEmulator::State {
             q.taken += k;
             n += static_cast<int>(k);
             if (q.taken == q.frame.size()) {
-                sent.push_back(std::move(q.packet));
+                if (q.logged) sent.push_back(std::move(q.packet));
                 stream.pop_front();
             }
         }
@@ -197,6 +201,7 @@ struct UsbSensorEmulator::State {
 
     // A command frame's bytes from the host (HID output report or bulk OUT): replies go to HID IN.
     void command_bytes(std::span<const std::uint8_t> bytes) {
+        if (commands_ignored) return;
         hid_parser->feed(bytes, [&](const protocol::Packet& p) {
             std::uint8_t reply[protocol::kMaxReplyPayload];
             std::uint8_t reply_type = 0;
@@ -522,6 +527,25 @@ void UsbSensorEmulator::unplug() {
         node = s.dev_node();
     }
     umockdev_testbed_remove_device(s.testbed, "/sys/devices/usb1/1-1");
+}
+
+void UsbSensorEmulator::set_stalled(bool stalled) {
+    std::lock_guard lock(state_->mutex);
+    state_->stalled = stalled;
+}
+
+void UsbSensorEmulator::inject_garbage(std::vector<std::uint8_t> bytes) {
+    std::lock_guard lock(state_->mutex);
+    state_->produce();  // behind the frames due so far
+    QueuedPacket q;
+    q.frame = std::move(bytes);
+    q.logged = false;
+    state_->stream.push_back(std::move(q));
+}
+
+void UsbSensorEmulator::set_commands_ignored(bool ignored) {
+    std::lock_guard lock(state_->mutex);
+    state_->commands_ignored = ignored;
 }
 
 std::string UsbSensorEmulator::dev_node() const {

@@ -57,6 +57,12 @@ public:
     // then the device is removed from the testbed.
     void unplug();
 
+    // Faults: the device stops sending while streaming (frames come due all the same and follow
+    // in a burst when it resumes); bytes that are not a frame put into the stream; commands ignored.
+    void set_stalled(bool stalled);
+    void inject_garbage(std::vector<std::uint8_t> bytes);
+    void set_commands_ignored(bool ignored);
+
     [[nodiscard]] std::string dev_node() const;  // /dev/bus/usb/001/NNN of the current plug
     [[nodiscard]] std::vector<SentPacket> sent() const;
     [[nodiscard]] std::uint32_t frames_produced() const;  // since the last plug

@@ -188,6 +188,7 @@ struct UsbSensor::Impl {
     UsbSensorCounters counts{};
 
     std::atomic<std::uint8_t> streams{0};
+    std::atomic<bool> silence_restart{false};  // set by start_streaming: the silence is counted from then
     std::atomic<bool> stopping{false};
     std::atomic<bool> is_connected{false};
     std::atomic<bool> closed{false};
@@ -412,6 +413,10 @@ struct UsbSensor::Impl {
                     failures = 0;
                     continue;
                 }
+                if (silence_restart.exchange(false)) {
+                    last_bytes = SteadyClock::now();
+                    silent_reported = false;
+                }
                 const auto quiet = SteadyClock::now() - last_bytes;
                 if (streams != 0 && !silent_reported && quiet > options.silence_timeout) {
                     silent_reported = true;
@@ -517,7 +522,8 @@ struct UsbSensor::Impl {
         std::optional<protocol::Reply> reply;
         protocol::PayloadProblem problem = protocol::PayloadProblem::None;
         while (!reply && problem == protocol::PayloadProblem::None) {
-            const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - SteadyClock::now()).count();
+            // Rounded up: a wait that ends a fraction of a millisecond early is not yet the deadline.
+            const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - SteadyClock::now()).count();
             if (left <= 0) {
                 throw UsbError(UsbErrorCode::Timeout, "command " + name + ": no reply within " +
                                                           std::to_string(options.command_timeout.count()) +
@@ -644,6 +650,7 @@ std::uint8_t UsbSensor::start_streaming(std::uint8_t streams) {
     c.start_streaming.streams = streams;
     // Set before the command: the first packets may arrive before its reply.
     const std::uint8_t before = impl_->streams.exchange(streams);
+    impl_->silence_restart = true;
     try {
         const protocol::Reply r = command(c);
         impl_->streams = r.streaming.streams;
