@@ -249,9 +249,9 @@ TEST_CASE("usb: 4 s at 90 frames/s with full profiles, paced by the device: no p
     CHECK(c.decoder.packets_rejected == 0);
     CHECK(c.tracker.packets_lost == 0);
     CHECK(c.tracker.orphan_profiles == 0);
-    std::printf("usb stream: %u frames (%zu packets, %llu bytes) in %.2f s: %.1f frames/s, %.0f bytes/s, %llu transfers\n", kFrames,
-                sent.size(), static_cast<unsigned long long>(seen.bytes), seconds, kFrames / seconds, seen.bytes / seconds,
-                static_cast<unsigned long long>(c.transfers_completed));
+    std::printf("usb stream: %u frames (%zu packets, %llu bytes) in %.2f s: %.1f frames/s, %.0f bytes/s, %llu transfers, %zu reap ioctls\n",
+                kFrames, sent.size(), static_cast<unsigned long long>(seen.bytes), seconds, kFrames / seconds, seen.bytes / seconds,
+                static_cast<unsigned long long>(c.transfers_completed), emulator.reap_ioctls());
 }
 
 TEST_CASE("usb: unplugged and replugged while streaming: both reported, streaming resumes by itself, the reset seen once", "[usb]") {

@@ -111,3 +111,17 @@ TEST_CASE("usb: every event kind and error code has a description", "[usb]") {
         CHECK(std::string(describe(static_cast<UsbEventKind>(k))) != "unknown USB event");
     }
 }
+
+TEST_CASE("usb tracker: link numbers going back with the frame numbers still rising are a reset", "[usb]") {
+    Run run;
+    std::uint32_t seq = 500;
+    run.frame(seq, 7);
+    seq = 3;
+    run.frame(seq, 8);
+    REQUIRE(run.events.size() == 1);
+    CHECK(run.events[0].kind == UsbEventKind::DeviceReset);
+    CHECK(run.events[0].message.find("sequence 3 after 502") != std::string::npos);
+    REQUIRE(run.frames.size() == 2);
+    CHECK(run.frames[0].epoch == 0);
+    CHECK(run.frames[1].epoch == 1);
+}

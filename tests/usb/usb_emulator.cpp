@@ -106,6 +106,7 @@ struct UsbSensorEmulator::State {
     Clock::time_point boot = Clock::now();
     std::size_t commands = 0;
     std::size_t unknown_ioctls = 0;
+    std::size_t reaps = 0;
     bool stalled = false;
     bool commands_ignored = false;
 
@@ -316,6 +317,7 @@ gboolean on_submit(State& s, ClientState& c, UMockdevIoctlClient* client, UMockd
 
 // The oldest URB of `c` that can complete now: IN URBs take what the device has queued.
 gboolean on_reap(State& s, ClientState& c, UMockdevIoctlClient* client, UMockdevIoctlData* arg) {
+    ++s.reaps;
     const bool gone = c.plug != s.plug || !s.present;
     for (auto it = c.urbs.begin(); it != c.urbs.end(); ++it) {
         Urb& u = *it;
@@ -567,6 +569,10 @@ bool UsbSensorEmulator::streaming() const {
 std::size_t UsbSensorEmulator::commands_handled() const {
     std::lock_guard lock(state_->mutex);
     return state_->commands;
+}
+std::size_t UsbSensorEmulator::reap_ioctls() const {
+    std::lock_guard lock(state_->mutex);
+    return state_->reaps;
 }
 std::size_t UsbSensorEmulator::unknown_ioctls() const {
     std::lock_guard lock(state_->mutex);

@@ -69,6 +69,7 @@ public:
     [[nodiscard]] bool streaming() const;
     [[nodiscard]] std::size_t commands_handled() const;
     [[nodiscard]] std::size_t unknown_ioctls() const;
+    [[nodiscard]] std::size_t reap_ioctls() const;  // REAPURB / REAPURBNDELAY calls, answered or not
 
     struct State;  // the handler's (public for the C callbacks)
 
