@@ -325,6 +325,54 @@ TEST_CASE("usb: unplugged and replugged while streaming: both reported, streamin
     CHECK(expected[1] >= 90);
 }
 
+TEST_CASE("usb: replugged without a restart: the numbers go on, no reset, only the packet cut by the unplug lost", "[usb]") {
+    Testbed tb;
+    test::UsbSensorEmulator emulator(tb.bed, golden_config());
+    emulator.plug();
+    Seen seen;
+    UsbSensorOptions options;
+    options.reconnect_poll = std::chrono::milliseconds(50);
+    UsbSensor sensor(options, seen.callbacks());
+    sensor.start_streaming();
+    REQUIRE(seen.wait_for([&](Seen& s) { return s.frames.size() >= 45; }, std::chrono::seconds(10)));
+    emulator.unplug();
+    REQUIRE(seen.wait_for([&](Seen& s) { return s.count(UsbEventKind::Disconnected) == 1; }, std::chrono::seconds(5)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    emulator.plug(false);
+    REQUIRE(seen.wait_for([&](Seen& s) { return s.count(UsbEventKind::Reconnected) == 1; }, std::chrono::seconds(5)));
+    const std::size_t frames_back = seen.frames.size();
+    REQUIRE(seen.wait_for([&](Seen& s) { return s.frames.size() >= frames_back + 45; }, std::chrono::seconds(10)));
+    sensor.stop_streaming();
+    sensor.close();
+
+    const std::vector<test::SentPacket> sent = emulator.sent();
+    std::lock_guard l(seen.mutex);
+    // The emulator's log has a gap where a packet was cut (or none, if the unplug fell between two).
+    std::uint64_t missing = 0;
+    std::uint32_t missing_sequence = 0;
+    for (std::size_t i = 1; i < sent.size(); ++i) {
+        missing += sent[i].sequence - sent[i - 1].sequence - 1;
+        if (sent[i].sequence != sent[i - 1].sequence + 1) missing_sequence = sent[i - 1].sequence + 1;
+    }
+    CHECK(missing <= 1);
+    CHECK(seen.count(UsbEventKind::DeviceReset) == 0);
+    CHECK(seen.count(UsbEventKind::PacketsLost) == missing);
+    CHECK(sensor.counters().tracker.packets_lost == missing);
+    REQUIRE(seen.records.size() == sent.size());
+    for (std::size_t i = 0; i < sent.size(); ++i) {
+        check_record(sent[i], seen.records[i].first);
+        CHECK(seen.records[i].second == 0);
+    }
+    // Every frame once, in order; only a cut feature packet (sequence 3k: three packets a frame) loses its frame.
+    const bool feature_lost = missing == 1 && missing_sequence % 3 == 0;
+    std::uint32_t expected = 0;
+    for (const UsbFrame& f : seen.frames) {
+        CHECK(f.epoch == 0);
+        if (feature_lost && expected == missing_sequence / 3) ++expected;
+        CHECK(f.feature.packet.frame_sequence == expected++);
+    }
+}
+
 TEST_CASE("usb: a silent link, garbage in the stream and a command without reply are reported; the stream goes on", "[usb]") {
     Testbed tb;
     test::UsbSensorEmulator emulator(tb.bed, golden_config());

@@ -1,5 +1,6 @@
 // The stream tracker's sequence bookkeeping and frame grouping, on records made by hand.
 #include <catch2/catch.hpp>
+#include <random>
 
 #include "slv/transport/usb_stream_tracker.hpp"
 
@@ -124,4 +125,83 @@ TEST_CASE("usb tracker: link numbers going back with the frame numbers still ris
     REQUIRE(run.frames.size() == 2);
     CHECK(run.frames[0].epoch == 0);
     CHECK(run.frames[1].epoch == 1);
+}
+
+TEST_CASE("usb tracker: 3,000 seeded frames with lost packets and resets: every frame in its epoch with its own profiles", "[usb]") {
+    // The device's stream with faults: each packet lost with probability 1/40, a reset (numbers
+    // and frames from 0) after a frame with probability 1/300, never losing the last packet before
+    // a reset nor any of the first frame after one (those losses cannot be seen: the numbers start
+    // again, from wherever the first packet that arrives says). Raw mt19937 draws: the same sequence everywhere.
+    std::mt19937 random(20261218);
+    Run run;
+    std::uint32_t seq = 0;
+    std::uint32_t frame = 0;
+    std::uint32_t epoch = 0;
+    std::uint64_t lost = 0;
+    std::uint64_t orphans = 0;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> sent_frames;  // (epoch, frame) of every feature sent
+    std::vector<int> profiles_sent;                                    // profiles that went out with it
+    for (int k = 0; k < 3000; ++k) {
+        const bool reset_after = random() % 300 == 0;
+        bool feature_sent = false;
+        for (int p = 0; p < 3; ++p) {
+            const bool last = p == 2;
+            const bool drop = !(reset_after && last) && frame != 0 && random() % 40 == 0;
+            const std::uint32_t s = seq++;
+            if (drop) {
+                ++lost;
+                continue;
+            }
+            if (p == 0) {
+                run.feed(feature(s, frame));
+                sent_frames.emplace_back(epoch, frame);
+                profiles_sent.push_back(0);
+                feature_sent = true;
+            } else {
+                run.feed(profile(s, frame, static_cast<std::uint8_t>(p - 1)));
+                if (feature_sent) {
+                    ++profiles_sent.back();
+                } else {
+                    ++orphans;
+                }
+            }
+        }
+        ++frame;
+        if (reset_after) {
+            seq = 0;
+            frame = 0;
+            ++epoch;
+        }
+    }
+    std::vector<UsbFrame> rest;
+    run.tracker.on_link_lost(rest);
+    run.frames.insert(run.frames.end(), rest.begin(), rest.end());
+
+    REQUIRE(epoch > 3);  // the seed gives resets and losses to check
+    REQUIRE(lost > 30);
+    CHECK(run.tracker.epoch() == epoch);
+    CHECK(run.tracker.counters().resets == epoch);
+    CHECK(run.tracker.counters().packets_lost == lost);
+    CHECK(run.tracker.counters().orphan_profiles == orphans);
+    std::uint64_t reported_lost = 0;
+    std::size_t reported_resets = 0;
+    for (const UsbEvent& e : run.events) {
+        if (e.kind == UsbEventKind::PacketsLost) reported_lost += e.count;
+        if (e.kind == UsbEventKind::DeviceReset) ++reported_resets;
+    }
+    CHECK(reported_lost == lost);
+    CHECK(reported_resets == epoch);
+    REQUIRE(run.frames.size() == sent_frames.size());
+    for (std::size_t i = 0; i < run.frames.size(); ++i) {
+        const UsbFrame& f = run.frames[i];
+        REQUIRE(f.epoch == sent_frames[i].first);
+        REQUIRE(f.feature.packet.frame_sequence == sent_frames[i].second);
+        int with = 0;
+        for (const auto& p : f.profiles) {
+            if (!p) continue;
+            ++with;
+            REQUIRE(p->packet.frame_sequence == f.feature.packet.frame_sequence);
+        }
+        REQUIRE(with == profiles_sent[i]);
+    }
 }

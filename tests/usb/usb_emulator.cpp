@@ -496,7 +496,12 @@ void UsbSensorEmulator::plug(bool device_reset) {
         ++s.plug;
         s.present = true;
         s.claimed[0] = s.claimed[1] = nullptr;
-        if (device_reset || s.plug == 1) s.reset_device();
+        if (device_reset || s.plug == 1) {
+            s.reset_device();
+        } else if (!s.stream.empty() && s.stream.front().taken > 0) {
+            // The endpoint starts afresh on the new connection: the rest of a packet cut by the unplug is lost.
+            s.stream.pop_front();
+        }
         node = s.dev_node();
     }
     GError* error = nullptr;

@@ -51,7 +51,8 @@ public:
     UsbSensorEmulator& operator=(const UsbSensorEmulator&) = delete;
 
     // Adds the device to the testbed (the first plug at address 2, each replug at the next one).
-    // `device_reset`: the device restarted while away (sequence numbers and frames from 0, streaming off).
+    // `device_reset`: the device restarted while away (sequence numbers and frames from 0, streaming off);
+    // otherwise it kept running and counting (a packet cut by the unplug is not sent again).
     void plug(bool device_reset = true);
     // The device leaves: URBs in flight complete with -ENODEV, every later ioctl fails with ENODEV,
     // then the device is removed from the testbed.
