@@ -2,7 +2,7 @@
 // Sequence bookkeeping of the USB packet stream and the frames it carries (docs/usb.md,
 // "Sequence numbers and frames"). The device numbers the packets of its bulk stream +1 each;
 // the tracker sees a jump forward as packets lost (one event with the count) and a step backward
-// as a device reset (one event; the epoch counts resets and reconnections), and groups each feature
+// as a device reset (one event; the epoch counts the resets), and groups each feature
 // packet with the profiles of the same frame sequence and epoch. A profile that does not belong to
 // the frame in progress is counted, never attached to another frame.
 #include <cstdint>
