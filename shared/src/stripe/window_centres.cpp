@@ -29,43 +29,49 @@ WindowStatus WindowedCentres::begin(std::span<const std::uint16_t> tops, std::ui
     next_row_ = 0;
     skipped_ = false;
     const auto last_top = static_cast<std::uint16_t>(height - kWindowRows);
-    const auto clamped = [&](std::uint16_t top) { return top > last_top ? last_top : top; };
-    // Counting sort by top, in first_span_of_top_ (set again below): count the windows starting
-    // at each row (<= 1280 a row) ...
-    for (std::uint32_t v = 0; v <= height; ++v) first_span_of_top_[v] = 0;
-    for (std::uint16_t u = 0; u < width; ++u) {
-        if (tops[u] != kNoWindow) ++first_span_of_top_[clamped(tops[u]) + 1U];
-    }
-    // ... then each row's first index is the windows starting above it.
-    for (std::uint32_t v = 1; v <= height; ++v) {
-        first_span_of_top_[v] = static_cast<std::uint16_t>(first_span_of_top_[v] + first_span_of_top_[v - 1]);
-    }
-    count_ = first_span_of_top_[height];
-    stride_ = static_cast<std::uint16_t>((count_ + 7U) & ~7U);  // whole pairs of words a row: the brightest search takes 8 windows at once
-    // Placed by a running index per top (u ascending: stable).
+    // The spans in column order.
+    std::uint16_t raw = 0;
+    std::uint16_t min_top = last_top;
+    max_top_ = 0;
+    count_ = 0;
     for (std::uint16_t u = 0; u < width; ++u) {
         if (tops[u] == kNoWindow) continue;
-        const std::uint16_t top = clamped(tops[u]);
-        const std::uint16_t i = first_span_of_top_[top]++;
-        column_[i] = u;
-        top_[i] = top;
-    }
-    // The spans, and for each row the first span whose top is at or below it.
-    span_count_ = 0;
-    for (std::uint16_t i = 0; i < count_; ++i) {
-        if (span_count_ > 0) {
-            Span& last = spans_[span_count_ - 1U];
-            if (last.top == top_[i] && last.column + last.count == column_[i]) {
+        const std::uint16_t top = tops[u] > last_top ? last_top : tops[u];
+        ++count_;
+        if (raw > 0) {
+            Span& last = in_column_order_[raw - 1U];
+            if (last.top == top && last.column + last.count == u) {
                 ++last.count;
                 continue;
             }
         }
-        spans_[span_count_++] = Span{i, 1, column_[i], top_[i]};
+        in_column_order_[raw++] = Span{0, 1, u, top};
+        min_top = top < min_top ? top : min_top;
+        max_top_ = top > max_top_ ? top : max_top_;
     }
-    std::uint16_t span = 0;
-    for (std::uint32_t v = 0; v <= height; ++v) {
-        while (span < span_count_ && spans_[span].top < v) ++span;
-        first_span_of_top_[v] = span;
+    stride_ = static_cast<std::uint16_t>((count_ + 7U) & ~7U);  // whole pairs of words a row: the brightest search takes 8 windows at once
+    span_count_ = raw;
+    // Sorted by top (stable: a counting sort over the tops in use), first_span_of_top_[v] the first
+    // span with top >= v; rows outside [min_top, max_top] get 0 or all spans.
+    if (raw == 0) min_top = 0;
+    for (std::uint32_t v = 0; v <= height; ++v) first_span_of_top_[v] = 0;
+    for (std::uint16_t k = 0; k < raw; ++k) ++first_span_of_top_[in_column_order_[k].top + 1U];
+    for (std::uint32_t v = std::uint32_t{min_top} + 1; v <= height; ++v) {
+        first_span_of_top_[v] = static_cast<std::uint16_t>(first_span_of_top_[v] + first_span_of_top_[v - 1]);
+    }
+    // Placed by a running index per top, then the index moved back: first_span_of_top_[top] ends
+    // at the next top's first span.
+    for (std::uint16_t k = 0; k < raw; ++k) {
+        const Span& span = in_column_order_[k];
+        spans_[first_span_of_top_[span.top]++] = span;
+    }
+    for (std::uint32_t v = max_top_ + 1U; v > min_top; --v) first_span_of_top_[v] = first_span_of_top_[v - 1];
+    first_span_of_top_[min_top] = 0;
+    // The windows of each span, in the sorted order.
+    std::uint16_t first = 0;
+    for (std::uint16_t k = 0; k < raw; ++k) {
+        spans_[k].first = first;
+        first = static_cast<std::uint16_t>(first + spans_[k].count);
     }
     started_ = true;
     return WindowStatus::Ok;
@@ -157,15 +163,13 @@ void WindowedCentres::find_brightest(WindowScratch& scratch) const {
 
 WindowStatus WindowedCentres::finish(const CentreSettings& settings, WindowScratch& scratch, ColumnCentres& out, WindowCounts& counts) {
     counts = WindowCounts{};
-    for (std::uint32_t u = 0; u < image::kMaxWidth; ++u) {
-        out.state[u] = ColumnState::Empty;
-        out.v_q8[u] = 0;
-        out.peak[u] = 0;
-    }
+    out.state.fill(ColumnState::Empty);
+    out.v_q8.fill(0);
+    out.peak.fill(0);
     if (!started_) return WindowStatus::NotStarted;
     if (skipped_) return WindowStatus::RowSkipped;  // stale bytes in some window: no centre from any
     // The last window ends kWindowRows - 1 rows below its top.
-    if (count_ > 0 && top_[count_ - 1U] + kWindowRows > next_row_) return WindowStatus::RowsMissing;
+    if (count_ > 0 && max_top_ + kWindowRows > next_row_) return WindowStatus::RowsMissing;
     counts.windows = count_;
     if (count_ == 0) return WindowStatus::Ok;
     // Each window's brightest pixel, the upper one on ties (column_centres' rule within a
@@ -175,24 +179,33 @@ WindowStatus WindowedCentres::finish(const CentreSettings& settings, WindowScrat
         const std::uint8_t gray = scratch.brightest_gray[i];
         scratch.peaks.best_key[i] = gray > settings.threshold ? gray : 0U;
         scratch.peaks.best_row[i] = scratch.brightest_row[i];
-        scratch.window_centres.state[i] = ColumnState::Empty;
-        scratch.window_centres.v_q8[i] = 0;
-        scratch.window_centres.peak[i] = 0;
+        scratch.window_centres.state[i] = ColumnState::Empty;  // centres_at_peaks leaves it where no centre
     }
     const image::ImageView windows{pixels_.data(), count_, kWindowRows, stride_};
     centres_at_peaks(windows, RowRange{0, kWindowRows - 1}, settings, scratch.peaks, scratch.window_centres);
-    for (std::uint32_t i = 0; i < count_; ++i) {
-        const std::uint16_t u = column_[i];
-        const ColumnState state = scratch.window_centres.state[i];
-        out.state[u] = state;
-        out.peak[u] = scratch.window_centres.peak[i];
-        // Rows from the window's top: + top * 256 (< 2^18) is the frame's row, Q23.8.
-        out.v_q8[u] = state == ColumnState::Valid ? scratch.window_centres.v_q8[i] + (std::int32_t{top_[i]} << 8) : 0;
-        switch (state) {
-            case ColumnState::Valid: ++counts.valid; break;
-            case ColumnState::Clipped: ++counts.clipped; break;
-            case ColumnState::Thick: ++counts.thick; break;
-            case ColumnState::Empty: ++counts.empty; break;
+    for (std::uint32_t k = 0; k < span_count_; ++k) {
+        const Span& span = spans_[k];
+        const std::int32_t top_q8 = std::int32_t{span.top} << 8;  // < 2^18
+        for (std::uint32_t j = 0; j < span.count; ++j) {
+            const std::uint32_t i = span.first + j;
+            const std::uint32_t u = span.column + j;
+            const ColumnState state = scratch.window_centres.state[i];
+            // An Empty window's peak and row were not written this frame; the rest are.
+            switch (state) {
+                case ColumnState::Valid:
+                    ++counts.valid;
+                    out.state[u] = state;
+                    out.peak[u] = scratch.window_centres.peak[i];
+                    out.v_q8[u] = scratch.window_centres.v_q8[i] + top_q8;  // rows from the window's top: + top * 256, Q23.8
+                    break;
+                case ColumnState::Clipped:
+                case ColumnState::Thick:
+                    ++(state == ColumnState::Clipped ? counts.clipped : counts.thick);
+                    out.state[u] = state;
+                    out.peak[u] = scratch.window_centres.peak[i];
+                    break;
+                case ColumnState::Empty: ++counts.empty; break;
+            }
         }
     }
     return WindowStatus::Ok;

@@ -67,19 +67,21 @@ private:
     std::uint16_t next_row_ = 0;  // the row add_row expects
     std::uint16_t count_ = 0;     // columns with a window
     std::uint16_t stride_ = 0;    // bytes a row of the window image: count_ rounded up to a multiple of 8
-    // The window columns ordered by their window's top, then column (a stable counting sort).
-    std::array<std::uint16_t, image::kMaxWidth> column_{};
-    std::array<std::uint16_t, image::kMaxWidth> top_{};
     // Spans: runs of windows with one top over consecutive columns (a stripe's row changes every
-    // few columns), in the same order. At row v the spans whose window holds v are those with top
+    // few columns), ordered by top, then column. Window i of the image below belongs to the span
+    // with first <= i < first + count. At row v the spans whose window holds v are those with top
     // in [v - kWindowRows + 1, v], one contiguous range, and each takes one contiguous piece of
     // the row: a copy of its columns, not a byte a window (10.7 M7 instructions a pixel that way).
+    // Built in column order, then sorted by top (a counting sort of the spans, not of the
+    // windows: 94 k -> about 30 k M7 instructions a laser on reference_pb).
     struct Span {
         std::uint16_t first = 0;   // index of its first window
         std::uint16_t count = 0;   // windows
         std::uint16_t column = 0;  // column of its first window
         std::uint16_t top = 0;
     };
+    std::uint16_t max_top_ = 0;  // the lowest window's top
+    std::array<Span, image::kMaxWidth> in_column_order_{};
     std::uint16_t span_count_ = 0;
     std::array<Span, image::kMaxWidth> spans_{};
     std::array<std::uint16_t, image::kMaxHeight + 1> first_span_of_top_{};  // first span with top >= v
