@@ -30,48 +30,52 @@ WindowStatus WindowedCentres::begin(std::span<const std::uint16_t> tops, std::ui
     skipped_ = false;
     const auto last_top = static_cast<std::uint16_t>(height - kWindowRows);
     // The spans in column order.
-    std::uint16_t raw = 0;
+    // Locals: the stores into the spans would otherwise make the counts go through memory.
+    std::uint32_t raw = 0;
+    std::uint32_t windows = 0;
     std::uint16_t min_top = last_top;
-    max_top_ = 0;
-    count_ = 0;
-    for (std::uint16_t u = 0; u < width; ++u) {
-        if (tops[u] == kNoWindow) continue;
-        const std::uint16_t top = tops[u] > last_top ? last_top : tops[u];
-        ++count_;
-        if (raw > 0) {
-            Span& last = in_column_order_[raw - 1U];
-            if (last.top == top && last.column + last.count == u) {
-                ++last.count;
-                continue;
-            }
+    std::uint16_t max_top = 0;
+    Span open{0, 0, 0, kNoWindow};  // the span being built (count 0: none yet)
+    for (std::uint32_t u = 0; u < width; ++u) {
+        const std::uint16_t t = tops[u];
+        if (t == kNoWindow) continue;
+        const std::uint16_t top = t > last_top ? last_top : t;
+        ++windows;
+        if (open.count > 0 && open.top == top && open.column + open.count == u) {
+            ++open.count;
+            continue;
         }
-        in_column_order_[raw++] = Span{0, 1, u, top};
+        if (open.count > 0) in_column_order_[raw++] = open;
+        open = Span{0, 1, static_cast<std::uint16_t>(u), top};
         min_top = top < min_top ? top : min_top;
-        max_top_ = top > max_top_ ? top : max_top_;
+        max_top = top > max_top ? top : max_top;
     }
+    if (open.count > 0) in_column_order_[raw++] = open;
+    count_ = static_cast<std::uint16_t>(windows);
+    max_top_ = max_top;
     stride_ = static_cast<std::uint16_t>((count_ + 7U) & ~7U);  // whole pairs of words a row: the brightest search takes 8 windows at once
-    span_count_ = raw;
+    span_count_ = static_cast<std::uint16_t>(raw);
     // Sorted by top (stable: a counting sort over the tops in use), first_span_of_top_[v] the first
     // span with top >= v; rows outside [min_top, max_top] get 0 or all spans.
     if (raw == 0) min_top = 0;
     for (std::uint32_t v = 0; v <= height; ++v) first_span_of_top_[v] = 0;
-    for (std::uint16_t k = 0; k < raw; ++k) ++first_span_of_top_[in_column_order_[k].top + 1U];
+    for (std::uint32_t k = 0; k < raw; ++k) ++first_span_of_top_[in_column_order_[k].top + 1U];
     for (std::uint32_t v = std::uint32_t{min_top} + 1; v <= height; ++v) {
         first_span_of_top_[v] = static_cast<std::uint16_t>(first_span_of_top_[v] + first_span_of_top_[v - 1]);
     }
     // Placed by a running index per top, then the index moved back: first_span_of_top_[top] ends
     // at the next top's first span.
-    for (std::uint16_t k = 0; k < raw; ++k) {
+    for (std::uint32_t k = 0; k < raw; ++k) {
         const Span& span = in_column_order_[k];
         spans_[first_span_of_top_[span.top]++] = span;
     }
-    for (std::uint32_t v = max_top_ + 1U; v > min_top; --v) first_span_of_top_[v] = first_span_of_top_[v - 1];
+    for (std::uint32_t v = max_top + 1U; v > min_top; --v) first_span_of_top_[v] = first_span_of_top_[v - 1];
     first_span_of_top_[min_top] = 0;
     // The windows of each span, in the sorted order.
-    std::uint16_t first = 0;
-    for (std::uint16_t k = 0; k < raw; ++k) {
-        spans_[k].first = first;
-        first = static_cast<std::uint16_t>(first + spans_[k].count);
+    std::uint32_t first = 0;  // <= 1280
+    for (std::uint32_t k = 0; k < raw; ++k) {
+        spans_[k].first = static_cast<std::uint16_t>(first);
+        first += spans_[k].count;
     }
     started_ = true;
     return WindowStatus::Ok;
@@ -175,39 +179,54 @@ WindowStatus WindowedCentres::finish(const CentreSettings& settings, WindowScrat
     // Each window's brightest pixel, the upper one on ties (column_centres' rule within a
     // component); none where nothing is above the threshold.
     find_brightest(scratch);
-    for (std::uint32_t i = 0; i < count_; ++i) {
+    // Locals throughout: the byte stores below may alias any member, which would otherwise be
+    // reloaded a window.
+    const std::uint32_t count = count_;
+    const std::uint8_t threshold = settings.threshold;
+    for (std::uint32_t i = 0; i < count; ++i) {
         const std::uint8_t gray = scratch.brightest_gray[i];
-        scratch.peaks.best_key[i] = gray > settings.threshold ? gray : 0U;
+        scratch.peaks.best_key[i] = gray > threshold ? gray : 0U;
         scratch.peaks.best_row[i] = scratch.brightest_row[i];
         scratch.window_centres.state[i] = ColumnState::Empty;  // centres_at_peaks leaves it where no centre
     }
     const image::ImageView windows{pixels_.data(), count_, kWindowRows, stride_};
     centres_at_peaks(windows, RowRange{0, kWindowRows - 1}, settings, scratch.peaks, scratch.window_centres);
-    for (std::uint32_t k = 0; k < span_count_; ++k) {
-        const Span& span = spans_[k];
+    std::uint32_t valid = 0, clipped = 0, thick = 0, empty = 0;  // <= 1280 each
+    const std::uint32_t spans = span_count_;
+    for (std::uint32_t k = 0; k < spans; ++k) {
+        const Span span = spans_[k];
         const std::int32_t top_q8 = std::int32_t{span.top} << 8;  // < 2^18
+        const ColumnState* const state = &scratch.window_centres.state[span.first];
+        const std::uint8_t* const peak = &scratch.window_centres.peak[span.first];
+        const std::int32_t* const v_q8 = &scratch.window_centres.v_q8[span.first];
         for (std::uint32_t j = 0; j < span.count; ++j) {
-            const std::uint32_t i = span.first + j;
             const std::uint32_t u = span.column + j;
-            const ColumnState state = scratch.window_centres.state[i];
             // An Empty window's peak and row were not written this frame; the rest are.
-            switch (state) {
+            switch (state[j]) {
                 case ColumnState::Valid:
-                    ++counts.valid;
-                    out.state[u] = state;
-                    out.peak[u] = scratch.window_centres.peak[i];
-                    out.v_q8[u] = scratch.window_centres.v_q8[i] + top_q8;  // rows from the window's top: + top * 256, Q23.8
+                    ++valid;
+                    out.state[u] = ColumnState::Valid;
+                    out.peak[u] = peak[j];
+                    out.v_q8[u] = v_q8[j] + top_q8;  // rows from the window's top: + top * 256, Q23.8
                     break;
                 case ColumnState::Clipped:
-                case ColumnState::Thick:
-                    ++(state == ColumnState::Clipped ? counts.clipped : counts.thick);
-                    out.state[u] = state;
-                    out.peak[u] = scratch.window_centres.peak[i];
+                    ++clipped;
+                    out.state[u] = ColumnState::Clipped;
+                    out.peak[u] = peak[j];
                     break;
-                case ColumnState::Empty: ++counts.empty; break;
+                case ColumnState::Thick:
+                    ++thick;
+                    out.state[u] = ColumnState::Thick;
+                    out.peak[u] = peak[j];
+                    break;
+                case ColumnState::Empty: ++empty; break;
             }
         }
     }
+    counts.valid = static_cast<std::uint16_t>(valid);
+    counts.clipped = static_cast<std::uint16_t>(clipped);
+    counts.thick = static_cast<std::uint16_t>(thick);
+    counts.empty = static_cast<std::uint16_t>(empty);
     return WindowStatus::Ok;
 }
 
