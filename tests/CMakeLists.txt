@@ -75,7 +75,9 @@ if(NOT SLV_DEVICE_BUILD)
   add_executable(slv_make_golden_packets tools/make_golden_packets.cpp)
   target_link_libraries(slv_make_golden_packets PRIVATE slv_shared slv_warnings)
   # The host side of the firmware's end-to-end test (firmware/qemu_image/tests/e2e_survey.sh).
-  add_executable(slv_e2e_device_stream tools/e2e_device_stream.cpp)
+  # With the firmware core's frame extraction (line streaming's host build for `check --line`).
+  add_executable(slv_e2e_device_stream tools/e2e_device_stream.cpp ${PROJECT_SOURCE_DIR}/firmware/core/frame_extraction.cpp
+                                       ${PROJECT_SOURCE_DIR}/firmware/board/board.cpp)
   target_link_libraries(slv_e2e_device_stream PRIVATE slv_sdk slv_shared slv_warnings)
 
   # The readers' fuzz targets, here replaying their seed corpora (the fuzz preset runs libFuzzer).

@@ -61,4 +61,4 @@ set(SLV_HOST_BUILD_DIR "${PROJECT_SOURCE_DIR}/build/host-release" CACHE PATH
     "The host build whose tools the end-to-end firmware test runs (slv-sim, slv_e2e_device_stream)")
 add_test(NAME firmware_e2e_survey_m7 COMMAND bash ${fw_test}/e2e_survey.sh)
 set_tests_properties(firmware_e2e_survey_m7 PROPERTIES LABELS "m7;firmware" TIMEOUT 600 SKIP_RETURN_CODE 77
-                     ENVIRONMENT "${fw_env};SLV_HOST_BUILD_DIR=${SLV_HOST_BUILD_DIR}")
+                     ENVIRONMENT "${fw_env};SLV_HOST_BUILD_DIR=${SLV_HOST_BUILD_DIR};SLV_FIRMWARE_LINE_ELF=$<TARGET_FILE:slv_firmware_qemu_line>")

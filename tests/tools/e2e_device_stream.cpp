@@ -7,7 +7,7 @@
 //       GetDeviceInfo, the upload of both compact tables in chunks with their CRC, SetSetting for
 //       every setting the case file cannot carry, three time syncs, StartStreaming (features and
 //       profiles)
-//   check <work dir> <uart.bin> [--no-upload]
+//   check <work dir> <uart.bin> [--no-upload | --line]
 //       decodes UART0's bytes with the SDK's StreamDecoder and checks: the replies; the data
 //       packets equal bit for bit what this host build of the shared code encodes from the same
 //       frames and tables; the features equal the SDK extraction's; eq. 5 equals the host's
@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "../../firmware/core/frame_extraction.hpp"
 #include "../unit/golden_io.hpp"
 #include "../unit/protocol_golden.hpp"
 #include "slv/calibration/extraction_settings.hpp"
@@ -189,7 +190,32 @@ double wrap_deg(double d) {
     return d;
 }
 
-int check_run(const fs::path& dir, const fs::path& uart_path, bool no_upload) {
+// The survey's PGM frames row by row, as a camera in line streaming hands them out.
+class RowCamera final : public board::Camera {
+public:
+    explicit RowCamera(const std::vector<test::golden::Frame>& frames) : frames_(frames) {}
+    board::CameraStatus frame_ready(board::FrameInfo&, image::ImageView&) override { return board::CameraStatus::Error; }
+    void release_frame() override {}
+    board::CameraStatus row_ready(board::RowView& row) override {
+        if (next_ >= frames_.size()) return board::CameraStatus::EndOfStream;
+        const test::golden::Frame& f = frames_[next_];
+        row.frame = board::FrameInfo{static_cast<std::uint32_t>(next_), 0, 0, f.width, f.height};
+        row.v = row_;
+        row.pixels = f.view().row(row_);
+        if (++row_ == f.height) {
+            row_ = 0;
+            ++next_;
+        }
+        return board::CameraStatus::Ready;
+    }
+
+private:
+    const std::vector<test::golden::Frame>& frames_;
+    std::size_t next_ = 0;
+    std::uint16_t row_ = 0;
+};
+
+int check_run(const fs::path& dir, const fs::path& uart_path, bool no_upload, bool line_streaming) {
     std::ifstream survey_in(dir / "survey.json");
     const nlohmann::json survey = nlohmann::json::parse(survey_in);
     const calibration::SensorCalibration calibration = calibration::parse_calibration(survey.at("calibration"));
@@ -303,10 +329,39 @@ int check_run(const fs::path& dir, const fs::path& uart_path, bool no_upload) {
     int poses = 0;
     int features_found = 0;
     std::vector<std::uint8_t> payload(protocol::kMaxPayloadSize);
+    std::vector<test::golden::Frame> pgm(static_cast<std::size_t>(frames));
     for (int k = 0; k < frames; ++k) {
-        test::golden::Frame frame;
-        if (!test::golden::read_pgm((dir / frame_name(k)).string(), frame)) throw std::runtime_error("cannot read " + frame_name(k));
-        const stripe::FrameResult& r = sdk.extract(frame.view());
+        if (!test::golden::read_pgm((dir / frame_name(k)).string(), pgm[static_cast<std::size_t>(k)])) {
+            throw std::runtime_error("cannot read " + frame_name(k));
+        }
+    }
+    // Line streaming (--line): the host build of the line image's extraction on the same rows.
+    RowCamera rows(pgm);
+    auto line_state = std::make_unique<firmware::LineStreamingState>();
+    auto line_extraction = std::make_unique<firmware::LineExtraction>(*line_state);
+    if (line_streaming) {
+        check(line_extraction->configure(setup->settings, stripe::SheetGeometry{{&setup->tables[0], &setup->tables[1]}}).ok,
+              "line streaming: the host build takes the device's settings and tables");
+    }
+    int tracked = 0, tracked_same_status = 0;
+    for (int k = 0; k < frames; ++k) {
+        const test::golden::Frame& frame = pgm[static_cast<std::size_t>(k)];
+        const stripe::FrameResult& whole = sdk.extract(frame.view());
+        protocol::LineMode line_mode = protocol::LineMode::WholeFrame;
+        const stripe::FrameResult* result = &whole;
+        if (line_streaming) {
+            board::FrameInfo info{};
+            if (line_extraction->acquire(rows, info) != board::CameraStatus::Ready) throw std::runtime_error("row camera: no frame");
+            result = &line_extraction->extract(line_mode);
+            std::printf("frame %d: %s; whole frame %s, line %s (track %s, acquisition %s)\n", k, describe(line_mode),
+                        describe(whole.status), describe(result->status), describe(line_extraction->last_track()),
+                        describe(line_extraction->last_acquire()));
+            if (line_mode == protocol::LineMode::Tracked) {
+                ++tracked;
+                tracked_same_status += result->status == whole.status ? 1 : 0;
+            }
+        }
+        const stripe::FrameResult& r = *result;
         features::FeatureCheckResult verdict{};
         const bool has_features = r.status == stripe::FrameStatus::FeaturesFound;
         features_found += has_features ? 1 : 0;
@@ -321,7 +376,7 @@ int check_run(const fs::path& dir, const fs::path& uart_path, bool no_upload) {
         const auto seq = static_cast<std::uint32_t>(k);
         const protocol::FeaturePacket f =
             protocol::make_feature_packet(seq, {kFirstExposureUs + std::uint64_t{seq} * kFrameIntervalUs, kExposureUs}, r,
-                                          has_features ? &verdict : nullptr, has_pose ? &pose : nullptr);
+                                          has_features ? &verdict : nullptr, has_pose ? &pose : nullptr, line_mode);
         expected_features.push_back(f);
         const auto fp = protocol::encode_feature_payload(f, payload);
         test::protocol_golden::append_frame(protocol::PacketType::Feature, link_sequence++, std::span(payload).first(fp.size), expected);
@@ -351,7 +406,17 @@ int check_run(const fs::path& dir, const fs::path& uart_path, bool no_upload) {
     bool same = features.size() == expected_features.size();
     for (std::size_t k = 0; same && k < features.size(); ++k) same = features[k]->packet == expected_features[k];
     check(same, "the decoded features equal the SDK extraction's (statuses, boundary points, centroid, eq. 7, eq. 5 in fixed point)");
-    check(features_found >= frames / 2, std::to_string(features_found) + " of " + std::to_string(frames) + " frames have features");
+    if (!line_streaming) {
+        check(features_found >= frames / 2, std::to_string(features_found) + " of " + std::to_string(frames) + " frames have features");
+    } else {
+        // The moving survey: the first two frames acquire; a frame whose stripes left their windows
+        // (the pipe coming into the second laser's view) is Lost and two more acquire; the rest are
+        // tracked, each with the whole frame's status. (Measured: 5 of 10 tracked, frame 4 Lost.)
+        check(tracked >= frames / 2, "line streaming: " + std::to_string(tracked) + " of " + std::to_string(frames) + " frames tracked");
+        check(tracked_same_status == tracked, "line streaming: " + std::to_string(tracked_same_status) + " of " + std::to_string(tracked) +
+                                                  " tracked frames have the whole frame's status");
+        check(features_found > 0, "line streaming: " + std::to_string(features_found) + " tracked frames have features");
+    }
     int device_poses = 0;
     for (const auto* f : features) device_poses += f->packet.pose_present ? 1 : 0;
     check(device_poses == poses && poses > 0, std::to_string(device_poses) + " feature packets carry eq. 5 after the upload");
@@ -370,13 +435,15 @@ int main(int argc, char** argv) {
         if (argc == 5 && std::strcmp(argv[1], "prepare") == 0) return prepare(argv[2], argv[3], std::stoi(argv[4]));
         if ((argc == 4 || argc == 5) && std::strcmp(argv[1], "check") == 0) {
             const bool no_upload = argc == 5 && std::strcmp(argv[4], "--no-upload") == 0;
-            if (argc == 5 && !no_upload) return 2;
-            return check_run(argv[2], argv[3], no_upload);
+            const bool line = argc == 5 && std::strcmp(argv[4], "--line") == 0;
+            if (argc == 5 && !no_upload && !line) return 2;
+            return check_run(argv[2], argv[3], no_upload, line);
         }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "slv_e2e_device_stream: %s\n", e.what());
         return 1;
     }
-    std::fprintf(stderr, "usage: %s prepare <survey.slvrec> <work dir> <frames> | check <work dir> <uart.bin> [--no-upload]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s prepare <survey.slvrec> <work dir> <frames> | check <work dir> <uart.bin> [--no-upload | --line]\n",
+                 argv[0]);
     return 2;
 }

@@ -74,5 +74,20 @@ check "without the upload: the frame emitted, not extracted" \
   bash -c "grep -q '^telemetry frames_emitted 1$' '$work/stderr_no_upload' && grep -q '^telemetry frames_extracted 0$' '$work/stderr_no_upload'"
 "$host" check "$work" "$work/uart_no_upload.bin" --no-upload
 check "without the upload: the decoder sees StartStreaming's reply and one NotConfigured feature packet" test $? -eq 0
+# Line streaming: the same upload and frames through slv_firmware_qemu_line; its packets must equal
+# the host build of line streaming's extraction bit for bit, and its tracked frames of the moving
+# survey have the whole frame's status (e2e_device_stream check --line).
+if [ -n "${SLV_FIRMWARE_LINE_ELF:-}" ]; then
+  rm -f "$work/device_laser1.table" "$work/device_laser2.table"
+  SLV_FIRMWARE_ELF=$SLV_FIRMWARE_LINE_ELF run_uart "$work/commands.bin" "$work/uart_line.bin" "$work/stderr_line" stream \
+    --commands "$commands" --telemetry 0 "${stamp[@]}" "$work/case.expected" "${paths[@]}"
+  status=$?
+  cat "$work/stderr_line"
+  check "line streaming: the image exits 0" test "$status" -eq 0
+  check "line streaming: $frames frames emitted, none dropped" \
+    bash -c "grep -q '^telemetry frames_emitted $frames$' '$work/stderr_line' && ! grep -E '^telemetry dropped [0-9]+ [1-9]' '$work/stderr_line'"
+  "$host" check "$work" "$work/uart_line.bin" --line
+  check "line streaming: the packets are the host build's, the tracked frames the whole frame's status" test $? -eq 0
+fi
 echo "wall time $((SECONDS - start)) s"
 exit $((failures > 0))
