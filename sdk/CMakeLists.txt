@@ -63,7 +63,9 @@ add_library(slv_sdk STATIC
   src/transport/byte_link.cpp
   src/transport/serial_link.cpp
   src/transport/tcp_link.cpp
+  src/transport/usb_byte_queue.cpp
   src/transport/usb_hid_reports.cpp
+  src/transport/usb_link.cpp
   src/transport/usb_sensor.cpp
   src/transport/usb_stream_tracker.cpp)
 add_library(slv::sdk ALIAS slv_sdk)

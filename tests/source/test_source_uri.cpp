@@ -1,5 +1,5 @@
 // open(uri)'s addresses (sdk/source/source_uri.hpp): every scheme parsed into its parts, every
-// malformed part named in the error, and open()'s typed errors (bad address, USB not built in,
+// malformed part named in the error, and open()'s typed errors (bad address, no USB sensor,
 // a recording that is not there, a refused connection).
 #include <catch2/catch.hpp>
 
@@ -107,8 +107,9 @@ TEST_CASE("open: typed errors for a bad address, USB, a missing recording, a ref
     std::string message;
     CHECK(open_problem("tcp://127.0.0.1", message) == source::OpenProblem::BadUri);
     CHECK_THAT(message, Catch::Contains("no port"));
-    CHECK(open_problem("usb://SLV-0042", message) == source::OpenProblem::UsbNotBuiltIn);
-    CHECK_THAT(message, Catch::Contains("USB transport not built in this source yet"));
+    // No sensor on this machine's bus (tests/usb opens the emulated one).
+    CHECK(open_problem("usb://SLV-0042", message) == source::OpenProblem::LinkFailed);
+    CHECK_THAT(message, Catch::Contains("with serial SLV-0042") && Catch::Contains("check the cable"));
     CHECK(open_problem("/nonexistent/survey.slvrec", message) == source::OpenProblem::RecordingUnusable);
     CHECK_THAT(message, Catch::Contains("/nonexistent/survey.slvrec"));
     CHECK(open_problem("serial:///nonexistent/ttyS99", message) == source::OpenProblem::LinkFailed);
@@ -125,13 +126,13 @@ TEST_CASE("open: typed errors for a bad address, USB, a missing recording, a ref
 }
 
 TEST_CASE("every status has a describe()", "[source]") {
-    for (int s = 0; s <= static_cast<int>(transport::LinkStatus::IoError); ++s) {
+    for (int s = 0; s <= static_cast<int>(transport::LinkStatus::IoError); ++s) {  // IoError is the last
         CHECK(std::string(transport::describe(static_cast<transport::LinkStatus>(s))) != "unknown link status");
     }
     for (int k = 0; k <= static_cast<int>(source::EventKind::EndOfStream); ++k) {
         CHECK(std::string(source::describe(static_cast<source::EventKind>(k))) != "unknown event");
     }
-    CHECK(std::string(source::describe(source::OpenProblem::UsbNotBuiltIn)) == "USB transport not built in this source yet");
+    CHECK(std::string(source::describe(source::OpenProblem::LinkFailed)) == "the device could not be connected");
     CHECK(std::string(source::describe(source::NextStatus::Busy)) != "unknown next status");
     CHECK(std::string(source::describe(source::Pacing::AsFastAsPossible)) == "as fast as possible");
     CHECK(std::string(source::describe(UriScheme::Tcp)) == "TCP connection");

@@ -4,13 +4,13 @@
 
 #include "slv/transport/serial_link.hpp"
 #include "slv/transport/tcp_link.hpp"
+#include "slv/transport/usb_link.hpp"
 
 namespace slv::source {
 
 const char* describe(OpenProblem problem) {
     switch (problem) {
         case OpenProblem::BadUri: return "the source's address is malformed";
-        case OpenProblem::UsbNotBuiltIn: return "USB transport not built in this source yet";
         case OpenProblem::LinkFailed: return "the device could not be connected";
         case OpenProblem::RecordingUnusable: return "the recording cannot be read";
     }
@@ -43,12 +43,13 @@ std::unique_ptr<Source> open(std::string_view uri, const OpenOptions& options) {
             return open_live(
                 std::string(uri), [tcp] { return transport::open_tcp(tcp); }, options.live);
         }
-        case UriScheme::Usb:
-            // The seam for the USB transport (docs/usb.md): a Connector that opens the sensor with
-            // u.usb_serial goes here, as serial and TCP do above.
-            throw OpenError(OpenProblem::UsbNotBuiltIn,
-                            "source \"" + std::string(uri) +
-                                "\": USB transport not built in this source yet; use serial:// or tcp:// (or a recording) meanwhile");
+        case UriScheme::Usb: {
+            // No serial: the first sensor, at every reconnection too (whichever one is plugged then).
+            transport::UsbLinkOptions usb;
+            usb.serial = u.usb_serial;
+            return open_live(
+                std::string(uri), [usb] { return transport::open_usb(usb); }, options.live);
+        }
         case UriScheme::Recording: try { return std::make_unique<RecordingSource>(u.path, options.replay, std::string(uri));
             } catch (const std::invalid_argument& e) {
                 throw OpenError(OpenProblem::BadUri, e.what());

@@ -23,6 +23,7 @@ const char* describe(LinkStatus status) {
         case LinkStatus::Silent: return "silent: connected, but the device sends nothing";
         case LinkStatus::BadArgument: return "bad argument: the link cannot be used as asked";
         case LinkStatus::Closed: return "closed: the link was closed by this program";
+        case LinkStatus::Overrun: return "overrun: the reader fell behind and the link's queue is full";
         case LinkStatus::IoError: return "input/output error";
     }
     return "unknown link status";

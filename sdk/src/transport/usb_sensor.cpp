@@ -603,6 +603,16 @@ UsbSensorCounters UsbSensor::counters() const {
 
 protocol::Reply UsbSensor::command(const protocol::Command& command) { return impl_->command(command); }
 
+protocol::Reply UsbSensor::send_frame(std::span<const std::uint8_t> frame) {
+    // The framing's header: sync, length, type at byte 3 (as upload_table reads it).
+    if (frame.size() < 4 || !protocol::is_known_command(frame[3])) {
+        throw UsbError(UsbErrorCode::BadReply, "sending a frame of " + std::to_string(frame.size()) +
+                                                   " bytes: it is not a command frame; encode it with CommandWriter");
+    }
+    std::lock_guard lock(impl_->hid_mutex);
+    return impl_->exchange_locked(std::vector<std::uint8_t>(frame.begin(), frame.end()), static_cast<protocol::CommandType>(frame[3]));
+}
+
 protocol::DeviceInfo UsbSensor::device_info() {
     protocol::Command c;
     c.type = protocol::CommandType::GetDeviceInfo;

@@ -14,8 +14,7 @@ namespace slv::source {
 
 enum class OpenProblem {
     BadUri,             // the address does not parse (the message names the part)
-    UsbNotBuiltIn,      // usb:// parses, but this build has no USB transport yet
-    LinkFailed,         // the first connection failed (link_status() says how: busy, permission, ...)
+    LinkFailed,         // the first connection failed (link_status() says how: not found, busy, permission, ...)
     RecordingUnusable,  // the recording cannot be read (missing, not a recording, newer format)
 };
 [[nodiscard]] const char* describe(OpenProblem problem);

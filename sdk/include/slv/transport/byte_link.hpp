@@ -1,6 +1,6 @@
 #pragma once
 // A bidirectional byte stream to the sensor (docs/sdk.md, "Sources"): serial port, TCP socket
-// (QEMU's UART), later USB. One thread uses a link at a time; every failure is a typed status
+// (QEMU's UART), USB (usb_link.hpp). One thread uses a link at a time; every failure is a typed status
 // with a message that says what to do, never an exception from read or write.
 #include <chrono>
 #include <cstddef>
@@ -21,6 +21,7 @@ enum class LinkStatus {
     Silent,            // connected, but nothing arrived for too long (the source's judgement)
     BadArgument,       // the request itself is wrong (unsupported baud, not a tty, bad address)
     Closed,            // used after close()
+    Overrun,           // the link's queue filled because nobody read: bytes after it were not kept
     IoError,           // any other OS error (the message holds its text)
 };
 [[nodiscard]] const char* describe(LinkStatus status);

@@ -94,6 +94,10 @@ public:
     // Commands (docs/protocol-commands.md) over HID. Each throws UsbError: Timeout, Gone, BadReply,
     // Closed; Refused when the device's status is not ok (the message carries its reason).
     [[nodiscard]] protocol::Reply command(const protocol::Command& command);
+    // A command frame already encoded (docs/protocol.md framing, as a LiveSource writes it) and its
+    // reply, whatever the reply's status (no Refused). Throws UsbError: BadReply when the frame is
+    // not a command frame, Timeout, Gone, Closed.
+    [[nodiscard]] protocol::Reply send_frame(std::span<const std::uint8_t> frame);
     [[nodiscard]] protocol::DeviceInfo device_info();
     [[nodiscard]] std::uint32_t get_setting(std::uint8_t id);
     std::uint32_t set_setting(std::uint8_t id, std::uint32_t value);  // the value now in use
