@@ -58,9 +58,16 @@ struct Rig {
     board::Board board{camera, link, clock, storage, watchdog};
     RecordingSink sink;
     RecordingCommands commands;
+    // Whole frames, or with `line` line streaming (LineExtraction).
     std::unique_ptr<stripe::StripeExtractor> extractor = std::make_unique<stripe::StripeExtractor>();
-    std::unique_ptr<firmware::WholeFrameExtraction> extraction = std::make_unique<firmware::WholeFrameExtraction>(*extractor);
-    std::unique_ptr<firmware::FrameLoop> loop = std::make_unique<firmware::FrameLoop>(board, *extraction, sink, &commands);
+    std::unique_ptr<firmware::WholeFrameExtraction> whole = std::make_unique<firmware::WholeFrameExtraction>(*extractor);
+    std::unique_ptr<firmware::LineStreamingState> line_state = std::make_unique<firmware::LineStreamingState>();
+    std::unique_ptr<firmware::LineExtraction> line = std::make_unique<firmware::LineExtraction>(*line_state);
+    std::unique_ptr<firmware::FrameLoop> loop;
+    explicit Rig(bool line_streaming = false) {
+        firmware::FrameExtraction& extraction = line_streaming ? static_cast<firmware::FrameExtraction&>(*line) : *whole;
+        loop = std::make_unique<firmware::FrameLoop>(board, extraction, sink, &commands);
+    }
 };
 
 void run_to_end(Rig& rig) {
@@ -241,16 +248,8 @@ TEST_CASE("received link bytes go to the command input", "[firmware]") {
 
 TEST_CASE("line streaming through the loop: two frames acquire, the rest are tracked, a jump is lost and acquired again",
           "[firmware][line]") {
-    FakeCamera camera;
-    FakeLink link;
-    SteppingClock clock;
-    BytesStorage storage;
-    CountingWatchdog watchdog;
-    board::Board board{camera, link, clock, storage, watchdog};
-    RecordingSink sink;
-    auto state = std::make_unique<firmware::LineStreamingState>();
-    auto extraction = std::make_unique<firmware::LineExtraction>(*state);
-    auto loop = std::make_unique<firmware::FrameLoop>(board, *extraction, sink, nullptr);
+    Rig rig(true);
+    auto& [camera, link, clock, storage, watchdog, board, sink, commands, extractor, whole, line_state, extraction, loop] = rig;
     GoldenInput in = read_golden_input("straight_pipe_noisy");
     storage.tables[0] = in.tables[0];
     storage.tables[1] = in.tables[1];

@@ -74,23 +74,34 @@ TrackStatus track(LineTracker& tracker, StripeExtractor& extractor, const FrameR
 
 int column_of(const features::ImagePointQ8& p) { return p.u_q8 >> 8; }
 
+// What the golden-frame cases share (large: on the heap).
+struct Rig {
+    const GoldenSet set;
+    std::unique_ptr<StripeExtractor> extractor = std::make_unique<StripeExtractor>();
+    std::unique_ptr<triangulation::CompactSheetTable[]> tables = std::make_unique<triangulation::CompactSheetTable[]>(2);
+    std::unique_ptr<LineTracker> tracker = std::make_unique<LineTracker>();
+    std::unique_ptr<FrameResult> whole = std::make_unique<FrameResult>();
+    std::unique_ptr<GoldenCase> c = std::make_unique<GoldenCase>();
+    // Loads a case and extracts its frame whole into `whole`; false for a case without a frame.
+    bool load(const std::string& name) {
+        if (!set.load(name, *c, tables.get())) return false;
+        REQUIRE(extractor->configure(c->settings, SheetGeometry{{&tables[0], &tables[1]}}).ok);
+        *whole = extractor->extract(c->frame.view());
+        return true;
+    }
+};
+
 }  // namespace
 
 TEST_CASE("line tracking on the golden frames: what the whole-frame extraction found, from windows alone", "[stripe][track][golden]") {
-    const GoldenSet set;
-    auto extractor = std::make_unique<StripeExtractor>();
-    auto tables = std::make_unique<triangulation::CompactSheetTable[]>(2);
-    auto tracker = std::make_unique<LineTracker>();
-    auto whole = std::make_unique<FrameResult>();
-    auto c = std::make_unique<GoldenCase>();
+    Rig rig;
+    auto& [set, extractor, tables, tracker, whole, c] = rig;
     int trackable = 0, same_status = 0, features = 0;
     long centred = 0, same_centre = 0;
     int worst_boundary_columns = 0;
     for (const std::string& name : set.names) {
-        if (!set.load(name, *c, tables.get())) continue;
+        if (!rig.load(name)) continue;
         INFO("golden case " << name);
-        REQUIRE(extractor->configure(c->settings, SheetGeometry{{&tables[0], &tables[1]}}).ok);
-        *whole = extractor->extract(c->frame.view());
         const FrameResult* tracked = nullptr;
         TrackCounts counts;
         const TrackStatus status = track(*tracker, *extractor, *whole, *c, 0, tracked, counts);
@@ -138,15 +149,9 @@ TEST_CASE("line tracking on the golden frames: what the whole-frame extraction f
 }
 
 TEST_CASE("line tracking: a stripe that moved a few rows is tracked; one that jumped is Lost", "[stripe][track][golden]") {
-    const GoldenSet set;
-    auto extractor = std::make_unique<StripeExtractor>();
-    auto tables = std::make_unique<triangulation::CompactSheetTable[]>(2);
-    auto tracker = std::make_unique<LineTracker>();
-    auto whole = std::make_unique<FrameResult>();
-    auto c = std::make_unique<GoldenCase>();
-    REQUIRE(set.load("straight_pipe_noisy", *c, tables.get()));
-    REQUIRE(extractor->configure(c->settings, SheetGeometry{{&tables[0], &tables[1]}}).ok);
-    *whole = extractor->extract(c->frame.view());
+    Rig rig;
+    auto& [set, extractor, tables, tracker, whole, c] = rig;
+    REQUIRE(rig.load("straight_pipe_noisy"));
     REQUIRE(whole->status == FrameStatus::FeaturesFound);
     const FrameResult* tracked = nullptr;
     TrackCounts counts;
@@ -200,21 +205,15 @@ TEST_CASE("line acquisition on the golden frames: rows, then columns, then a tra
           "[stripe][track][acquire][golden]") {
     // Three frames of a still scene (the golden frame three times): row sums, the regions'
     // brightest pixels and Otsu, then the first tracked frame, against extract() on the same frame.
-    const GoldenSet set;
-    auto extractor = std::make_unique<StripeExtractor>();
-    auto tables = std::make_unique<triangulation::CompactSheetTable[]>(2);
+    Rig rig;
+    auto& [set, extractor, tables, tracker, whole, c] = rig;
     auto acquisition = std::make_unique<LineAcquisition>();
-    auto tracker = std::make_unique<LineTracker>();
-    auto whole = std::make_unique<FrameResult>();
     auto seed = std::make_unique<FrameResult>();
-    auto c = std::make_unique<GoldenCase>();
     int acquired = 0, same_status = 0, refused = 0, trackable = 0;
     long centred = 0, same_centre = 0;
     for (const std::string& name : set.names) {
-        if (!set.load(name, *c, tables.get())) continue;
+        if (!rig.load(name)) continue;
         INFO("golden case " << name);
-        REQUIRE(extractor->configure(c->settings, SheetGeometry{{&tables[0], &tables[1]}}).ok);
-        *whole = extractor->extract(c->frame.view());
         trackable += TrackingExtractor::trackable(*whole) ? 1 : 0;
         const image::ImageView view = c->frame.view();
         REQUIRE(acquisition->begin_rows(*extractor) == AcquireStatus::Ok);
