@@ -39,6 +39,7 @@ slv_add_fuzz_target(scene 16384 slv_simulator)
 slv_add_fuzz_target(packet_parser 32768 slv_shared)
 slv_add_fuzz_target(stream_decoder 32768 slv_sdk)
 slv_add_fuzz_target(usb_link 16384 slv_sdk)
+slv_add_fuzz_target(usb_byte_queue 16384 slv_sdk)
 
 # Writes corpus/ anew from the product's own writers (run by hand when a format changes).
 add_executable(slv_make_fuzz_seeds make_fuzz_seeds.cpp)
