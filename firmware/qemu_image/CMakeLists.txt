@@ -1,24 +1,22 @@
-# slv_firmware_qemu: the frame-loop firmware image for QEMU's mps2-an500 (no heap, no exceptions).
-add_executable(slv_firmware_qemu main.cpp)
-target_link_libraries(slv_firmware_qemu PRIVATE slv_board_mps2_port slv_firmware_core slv_shared slv_board_image
-                                                slv_warnings slv_embedded_rules)
+# One firmware image for QEMU's mps2-an500 from main.cpp (no heap, no exceptions), checked after
+# every link that nothing of the heap or of exceptions is linked in.
+function(slv_add_qemu_image name)
+  add_executable(${name} main.cpp)
+  target_link_libraries(${name} PRIVATE slv_board_mps2_port slv_firmware_core slv_shared slv_board_image
+                                        slv_warnings slv_embedded_rules)
+  target_compile_definitions(${name} PRIVATE ${ARGN})
+  add_custom_command(TARGET ${name} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DNM=${SLV_ARM_NM} -DELF=$<TARGET_FILE:${name}>
+            -P ${PROJECT_SOURCE_DIR}/cmake/CheckNoHeapNoThrow.cmake
+    VERBATIM)
+endfunction()
 
-add_custom_command(TARGET slv_firmware_qemu POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -DNM=${SLV_ARM_NM} -DELF=$<TARGET_FILE:slv_firmware_qemu>
-          -P ${PROJECT_SOURCE_DIR}/cmake/CheckNoHeapNoThrow.cmake
-  VERBATIM)
-
+# slv_firmware_qemu: the frame loop on whole frames.
+slv_add_qemu_image(slv_firmware_qemu)
 # slv_firmware_qemu_line: the same firmware in line streaming (firmware/core/frame_extraction.hpp,
 # LineExtraction): rows from the camera as they come, no frame buffer at all, and none of the
 # whole-frame extraction's memory.
-add_executable(slv_firmware_qemu_line main.cpp)
-target_compile_definitions(slv_firmware_qemu_line PRIVATE SLV_LINE_STREAMING=1)
-target_link_libraries(slv_firmware_qemu_line PRIVATE slv_board_mps2_port slv_firmware_core slv_shared slv_board_image
-                                                     slv_warnings slv_embedded_rules)
-add_custom_command(TARGET slv_firmware_qemu_line POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -DNM=${SLV_ARM_NM} -DELF=$<TARGET_FILE:slv_firmware_qemu_line>
-          -P ${PROJECT_SOURCE_DIR}/cmake/CheckNoHeapNoThrow.cmake
-  VERBATIM)
+slv_add_qemu_image(slv_firmware_qemu_line SLV_LINE_STREAMING=1)
 
 if(NOT SLV_BUILD_TESTS)
   return()
