@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "../source/device_stream.hpp"
 #include "slv/checksum/crc32.hpp"
 #include "slv/device/command_writer.hpp"
 #include "slv/device/stream_decoder.hpp"
@@ -19,45 +20,15 @@ using namespace slv;
 
 namespace {
 
-std::vector<std::uint8_t> framed(std::uint8_t type, std::uint32_t sequence, std::span<const std::uint8_t> payload) {
-    std::vector<std::uint8_t> out(protocol::kFrameOverhead + payload.size());
-    REQUIRE(protocol::encode_frame(type, sequence, payload, out).error == protocol::FrameError::None);
-    return out;
-}
-
-protocol::FeaturePacket feature(std::uint32_t k) {
-    protocol::FeaturePacket f;
-    f.frame_sequence = k;
-    f.exposure_start_us = 5'000'000'000ull + k * 11'111u;
-    f.exposure_us = 2000;
-    f.frame_status = stripe::FrameStatus::FeaturesFound;
-    f.stripe_status = {stripe::StripeStatus::PipeFound, stripe::StripeStatus::PipeFound};
-    f.pose_present = k % 2 == 0;
-    f.verdict = k == 0 ? features::FeatureVerdict::NoReference : features::FeatureVerdict::Accepted;
-    f.boundary = {{int(100 * 256 + k), 300 * 256}, {900 * 256, int(310 * 256 + k)}, {120 * 256, 700 * 256}, {880 * 256, 705 * 256}};
-    f.centroid = {500 * 256, 504 * 256};
-    if (f.pose_present) f.pose = {int(k) * 65536, -3 * 65536, 450 * 65536, 1234};
-    return f;
-}
+// The packets of a test stream (tests/source/device_stream.hpp, shared with the source tests).
+using test::feature;
+using test::framed;
+using test::profile;
 
 std::vector<std::uint8_t> feature_frame(const protocol::FeaturePacket& f, std::uint32_t sequence) {
     std::vector<std::uint8_t> payload(protocol::kFeaturePayloadSize);
     REQUIRE(protocol::encode_feature_payload(f, payload).status == protocol::PayloadStatus::Ok);
     return framed(static_cast<std::uint8_t>(protocol::PacketType::Feature), sequence, payload);
-}
-
-protocol::ProfilePacket profile(std::uint32_t k, std::uint8_t laser) {
-    protocol::ProfilePacket p;
-    p.frame_sequence = k;
-    p.laser = laser;
-    p.stripe_status = stripe::StripeStatus::PipeFound;
-    for (std::size_t u = 50; u < 1230; ++u) {
-        const int column = static_cast<int>(u);
-        p.column_class[u] = column > 500 && column < 700 ? stripe::ColumnClass::Pipe : stripe::ColumnClass::Seabed;
-        p.centre_v_q8[u] = 2 * ((300 + laser * 400) * 128 + (column * 7 + int(k)) % 300);  // even: the packet's 1/128 px
-        p.peak[u] = static_cast<std::uint8_t>(100 + column % 100);
-    }
-    return p;
 }
 
 std::vector<std::uint8_t> profile_frame(const protocol::ProfilePacket& p, std::uint32_t sequence) {
